@@ -1,0 +1,8 @@
+add_executable(roverlab main.c)
+target_link_libraries(roverlab PRIVATE roverlab_static)
+target_compile_options(roverlab PRIVATE ${ROVERLAB_WARNINGS})
+target_compile_definitions(roverlab PRIVATE
+  ROVERLAB_ASSETS_BUILD="${ROVERLAB_ASSETS_BUILD}"
+  ROVERLAB_ASSETS_INSTALL="${ROVERLAB_ASSETS_INSTALL}"
+  ROVERLAB_VERSION="${PROJECT_VERSION}")
+set_target_properties(roverlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,301 @@
+/* json_read.c - validated reads from cJSON trees. */
+#include "json_read.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int sim_json_fail(SimJsonCtx *c, const char *path, const char *fmt, ...) {
+  if (c->failed) return -1;
+  c->failed = 1;
+  int k = snprintf(c->err, c->err_size, "%s: %s: ", c->file, path);
+  if (k < 0 || (size_t)k >= c->err_size) return -1;
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(c->err + k, c->err_size - (size_t)k, fmt, ap);
+  va_end(ap);
+  return -1;
+}
+
+/* line and column of a byte offset, for parse errors */
+static void line_col(const char *text, size_t off, int *line, int *col) {
+  *line = 1;
+  *col = 1;
+  for (size_t i = 0; i < off && text[i]; i++) {
+    if (text[i] == '\n') {
+      (*line)++;
+      *col = 1;
+    } else {
+      (*col)++;
+    }
+  }
+}
+
+cJSON *sim_json_parse_text(SimJsonCtx *c, const char *text, size_t len) {
+  const char *end = NULL;
+  /* cJSON needs the length bound: texts from fuzzers are not NUL-terminated */
+  cJSON *root = cJSON_ParseWithLengthOpts(text, len, &end, 0);
+  if (!root) {
+    size_t off = end ? (size_t)(end - text) : 0;
+    if (off > len) off = len;
+    int line, col;
+    char near[24] = {0};
+    line_col(text, off, &line, &col);
+    size_t k = 0;
+    for (size_t i = off; i < len && k < sizeof near - 1 && text[i] && text[i] != '\n'; i++)
+      near[k++] = (text[i] >= 32 && text[i] < 127) ? text[i] : '?';
+    sim_json_fail(c, "$", "malformed JSON at line %d, column %d near \"%s\": expected valid JSON",
+                  line, col, near);
+    return NULL;
+  }
+  if (!cJSON_IsObject(root)) {
+    cJSON_Delete(root);
+    sim_json_fail(c, "$", "the document is not an object: expected a JSON object at the top");
+    return NULL;
+  }
+  return root;
+}
+
+cJSON *sim_json_load_file(SimJsonCtx *c, const char *path) {
+  FILE *f = fopen(path, "rb");
+  if (!f) {
+    sim_json_fail(c, "$", "cannot open the file (%s): expected a readable JSON file",
+                  strerror(errno));
+    return NULL;
+  }
+  char *buf = NULL;
+  size_t len = 0, cap = 0;
+  for (;;) {
+    if (len + 4096 + 1 > cap) {
+      cap = cap ? 2 * cap : 16384;
+      char *nb = realloc(buf, cap);
+      if (!nb) {
+        free(buf);
+        fclose(f);
+        sim_json_fail(c, "$", "out of memory reading the file");
+        return NULL;
+      }
+      buf = nb;
+    }
+    size_t got = fread(buf + len, 1, cap - len - 1, f);
+    len += got;
+    if (got == 0) break;
+  }
+  int bad = ferror(f);
+  fclose(f);
+  if (bad) {
+    free(buf);
+    sim_json_fail(c, "$", "read error: expected a readable JSON file");
+    return NULL;
+  }
+  buf[len] = 0;
+  cJSON *root = sim_json_parse_text(c, buf, len);
+  free(buf);
+  return root;
+}
+
+const char *sim_json_path_key(char *buf, size_t size, const char *path, const char *key) {
+  snprintf(buf, size, "%s.%s", path, key);
+  return buf;
+}
+
+const char *sim_json_path_index(char *buf, size_t size, const char *path, int i) {
+  snprintf(buf, size, "%s[%d]", path, i);
+  return buf;
+}
+
+/* short text of a JSON value for messages */
+static void describe(const cJSON *v, char *buf, size_t size) {
+  if (!v) {
+    snprintf(buf, size, "(missing)");
+  } else if (cJSON_IsString(v)) {
+    snprintf(buf, size, "\"%.60s\"", v->valuestring);
+  } else if (cJSON_IsNumber(v)) {
+    snprintf(buf, size, "%.17g", v->valuedouble);
+  } else if (cJSON_IsBool(v)) {
+    snprintf(buf, size, "%s", cJSON_IsTrue(v) ? "true" : "false");
+  } else if (cJSON_IsNull(v)) {
+    snprintf(buf, size, "null");
+  } else if (cJSON_IsArray(v)) {
+    snprintf(buf, size, "an array");
+  } else if (cJSON_IsObject(v)) {
+    snprintf(buf, size, "an object");
+  } else {
+    snprintf(buf, size, "an invalid value");
+  }
+}
+
+int sim_json_check_keys(SimJsonCtx *c, const cJSON *obj, const char *path,
+                        const char *const *allowed) {
+  if (sim_json_expect_object(c, obj, path)) return -1;
+  for (const cJSON *it = obj->child; it; it = it->next) {
+    int ok = 0;
+    for (const char *const *a = allowed; *a; a++)
+      if (it->string && strcmp(it->string, *a) == 0) ok = 1;
+    if (!ok) {
+      char list[512] = {0};
+      size_t k = 0;
+      for (const char *const *a = allowed; *a && k < sizeof list - 80; a++)
+        k += (size_t)snprintf(list + k, sizeof list - k, "%s%s", a == allowed ? "" : ", ", *a);
+      char p[256];
+      return sim_json_fail(c, sim_json_path_key(p, sizeof p, path, it->string ? it->string : "?"),
+                           "unknown key \"%s\": expected one of %s", it->string ? it->string : "?",
+                           list);
+    }
+  }
+  return 0;
+}
+
+int sim_json_expect_object(SimJsonCtx *c, const cJSON *obj, const char *path) {
+  if (cJSON_IsObject(obj)) return 0;
+  char d[96];
+  describe(obj, d, sizeof d);
+  return sim_json_fail(c, path, "value %s: expected an object", d);
+}
+
+int sim_json_expect_array(SimJsonCtx *c, const cJSON *obj, const char *path) {
+  if (cJSON_IsArray(obj)) return 0;
+  char d[96];
+  describe(obj, d, sizeof d);
+  return sim_json_fail(c, path, "value %s: expected an array", d);
+}
+
+static const char *range_text(SimJsonRange r) {
+  switch (r) {
+    case SIM_POSITIVE: return "a positive number";
+    case SIM_NONNEG: return "a non-negative number";
+    case SIM_UNIT: return "a number in [0, 1]";
+    default: return "a finite number";
+  }
+}
+
+static int in_range(double v, SimJsonRange r) {
+  if (!isfinite(v)) return 0;
+  switch (r) {
+    case SIM_POSITIVE: return v > 0;
+    case SIM_NONNEG: return v >= 0;
+    case SIM_UNIT: return v >= 0 && v <= 1;
+    default: return 1;
+  }
+}
+
+/* one number-or-expression item at a full path */
+static int read_item(SimJsonCtx *c, const SimParams *params, const cJSON *v, const char *path,
+                     SimJsonRange range, const char *unit, double *out) {
+  char d[96];
+  double x;
+  if (cJSON_IsNumber(v)) {
+    x = v->valuedouble;
+  } else if (cJSON_IsString(v) && params) {
+    char where[320], perr[512];
+    snprintf(where, sizeof where, "%s: %s", c->file, path);
+    if (sim_params_eval(params, v->valuestring, where, &x, perr, sizeof perr)) {
+      if (!c->failed) {
+        c->failed = 1;
+        snprintf(c->err, c->err_size, "%s", perr);
+      }
+      return -1;
+    }
+  } else {
+    describe(v, d, sizeof d);
+    return sim_json_fail(c, path, "value %s: expected %s%s%s%s", d, range_text(range),
+                         params ? " or an expression" : "", unit ? " in " : "", unit ? unit : "");
+  }
+  if (!in_range(x, range)) {
+    describe(v, d, sizeof d);
+    if (cJSON_IsString(v))
+      return sim_json_fail(c, path, "value %s = %.9g: expected %s%s%s", d, x, range_text(range),
+                           unit ? " in " : "", unit ? unit : "");
+    return sim_json_fail(c, path, "value %.9g: expected %s%s%s", x, range_text(range),
+                         unit ? " in " : "", unit ? unit : "");
+  }
+  *out = x;
+  return 0;
+}
+
+int sim_json_value(SimJsonCtx *c, const SimParams *params, const cJSON *obj, const char *key,
+                   const char *path, int required, double dflt, SimJsonRange range,
+                   const char *unit, double *out) {
+  char p[256];
+  sim_json_path_key(p, sizeof p, path, key);
+  const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
+  if (!v) {
+    if (required)
+      return sim_json_fail(c, p, "missing required field: expected %s%s%s", range_text(range),
+                           unit ? " in " : "", unit ? unit : "");
+    *out = dflt;
+    return 0;
+  }
+  return read_item(c, params, v, p, range, unit, out);
+}
+
+int sim_json_vec(SimJsonCtx *c, const SimParams *params, const cJSON *obj, const char *key,
+                 const char *path, int required, int n, const double *dflt, double *out) {
+  char p[256];
+  sim_json_path_key(p, sizeof p, path, key);
+  const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
+  if (!v) {
+    if (required)
+      return sim_json_fail(c, p, "missing required field: expected an array of %d numbers", n);
+    for (int i = 0; i < n; i++) out[i] = dflt ? dflt[i] : 0.0;
+    return 0;
+  }
+  if (!cJSON_IsArray(v) || cJSON_GetArraySize(v) != n) {
+    char d[96];
+    describe(v, d, sizeof d);
+    if (cJSON_IsArray(v))
+      snprintf(d, sizeof d, "an array of %d items", cJSON_GetArraySize(v));
+    return sim_json_fail(c, p, "value %s: expected an array of %d numbers", d, n);
+  }
+  int i = 0;
+  for (const cJSON *it = v->child; it; it = it->next, i++) {
+    char pi[280];
+    sim_json_path_index(pi, sizeof pi, p, i);
+    if (read_item(c, params, it, pi, SIM_ANY, NULL, &out[i])) return -1;
+  }
+  return 0;
+}
+
+int sim_json_string(SimJsonCtx *c, const cJSON *obj, const char *key, const char *path,
+                    int required, const char *dflt, char *out, size_t out_size) {
+  char p[256];
+  sim_json_path_key(p, sizeof p, path, key);
+  const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
+  if (!v) {
+    if (required) return sim_json_fail(c, p, "missing required field: expected a string");
+    snprintf(out, out_size, "%s", dflt ? dflt : "");
+    return 0;
+  }
+  if (!cJSON_IsString(v)) {
+    char d[96];
+    describe(v, d, sizeof d);
+    return sim_json_fail(c, p, "value %s: expected a string", d);
+  }
+  if (strlen(v->valuestring) >= out_size)
+    return sim_json_fail(c, p, "value \"%.40s...\": expected a string shorter than %zu bytes",
+                         v->valuestring, out_size);
+  snprintf(out, out_size, "%s", v->valuestring);
+  return 0;
+}
+
+int sim_json_bool(SimJsonCtx *c, const cJSON *obj, const char *key, const char *path,
+                  int required, int dflt, int *out) {
+  char p[256];
+  sim_json_path_key(p, sizeof p, path, key);
+  const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
+  if (!v) {
+    if (required) return sim_json_fail(c, p, "missing required field: expected true or false");
+    *out = dflt;
+    return 0;
+  }
+  if (!cJSON_IsBool(v)) {
+    char d[96];
+    describe(v, d, sizeof d);
+    return sim_json_fail(c, p, "value %s: expected true or false", d);
+  }
+  *out = cJSON_IsTrue(v);
+  return 0;
+}

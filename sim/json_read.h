@@ -1,0 +1,60 @@
+/* json_read.h - reading validated values out of cJSON trees, with messages that name the
+ * file, the JSON path, the value found and what was expected. */
+#ifndef ROVERLAB_SIM_JSON_READ_H
+#define ROVERLAB_SIM_JSON_READ_H
+#include <cJSON.h>
+#include <stddef.h>
+
+#include "params.h"
+
+typedef struct SimJsonCtx {
+  const char *file;  /* file name used in messages */
+  char *err;         /* message buffer (first error wins) */
+  size_t err_size;
+  int failed;        /* set on the first error */
+} SimJsonCtx;
+
+/* what a number must satisfy */
+typedef enum SimJsonRange {
+  SIM_ANY = 0,   /* any finite number */
+  SIM_POSITIVE,  /* > 0 */
+  SIM_NONNEG,    /* >= 0 */
+  SIM_UNIT       /* 0..1 inclusive */
+} SimJsonRange;
+
+/* reads and parses a whole file; NULL with the error filled (missing, unreadable, malformed). */
+cJSON *sim_json_load_file(SimJsonCtx *c, const char *path);
+/* parses text held in memory (fuzzing, tests); `name` is used in messages. */
+cJSON *sim_json_parse_text(SimJsonCtx *c, const char *text, size_t len);
+
+/* formats an error once: "<file>: <path>: <message>". returns -1. */
+int sim_json_fail(SimJsonCtx *c, const char *path, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+/* rejects keys of obj not in the NULL-terminated list `allowed`. obj must be an object. */
+int sim_json_check_keys(SimJsonCtx *c, const cJSON *obj, const char *path,
+                        const char *const *allowed);
+/* obj must be an object (or array) or the call fails. */
+int sim_json_expect_object(SimJsonCtx *c, const cJSON *obj, const char *path);
+int sim_json_expect_array(SimJsonCtx *c, const cJSON *obj, const char *path);
+
+/* a member that is a number or an expression string evaluated against params (may be NULL for
+ * plain numbers only). missing: error when required, else *out = dflt. */
+int sim_json_value(SimJsonCtx *c, const SimParams *params, const cJSON *obj, const char *key,
+                   const char *path, int required, double dflt, SimJsonRange range,
+                   const char *unit, double *out);
+/* a fixed-length vector of values (numbers or expressions). */
+int sim_json_vec(SimJsonCtx *c, const SimParams *params, const cJSON *obj, const char *key,
+                 const char *path, int required, int n, const double *dflt, double *out);
+/* a string member copied into out (size out_size). */
+int sim_json_string(SimJsonCtx *c, const cJSON *obj, const char *key, const char *path,
+                    int required, const char *dflt, char *out, size_t out_size);
+/* a boolean member. */
+int sim_json_bool(SimJsonCtx *c, const cJSON *obj, const char *key, const char *path,
+                  int required, int dflt, int *out);
+
+/* "<path>.<key>" and "<path>[i]" into buf. */
+const char *sim_json_path_key(char *buf, size_t size, const char *path, const char *key);
+const char *sim_json_path_index(char *buf, size_t size, const char *path, int i);
+
+#endif

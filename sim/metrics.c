@@ -1,0 +1,71 @@
+/* metrics.c - metrics.json and the rover's read-only accessors. */
+#include <cJSON.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "rover.h"
+#include "sim.h"
+
+const char *sim_rover_family(const SimRover *r) { return r->family; }
+double sim_rover_mass(const SimRover *r) { return r->mass_kg; }
+void sim_rover_com(const SimRover *r, double com[3]) {
+  for (int k = 0; k < 3; k++) com[k] = r->com[k];
+}
+int sim_rover_wheel_count(const SimRover *r) { return r->nwheel; }
+int sim_rover_part_count(const SimRover *r) { return r->npart; }
+const char *sim_rover_part(const SimRover *r, int i, double *mass_kg) {
+  if (i < 0 || i >= r->npart) return NULL;
+  if (mass_kg) *mass_kg = r->part[i].mass_kg;
+  return r->part[i].name;
+}
+int sim_rover_param(const SimRover *r, const char *name, double *value) {
+  return sim_params_get(r->params, name, value);
+}
+
+int sim_metrics_write_json(const SimMetrics *m, const SimRover *r, const SimScenario *s,
+                           const char *path) {
+  cJSON *o = cJSON_CreateObject();
+  if (!o) return -1;
+  cJSON_AddStringToObject(o, "outcome", sim_outcome_name(m->outcome));
+  cJSON_AddStringToObject(o, "reason", m->reason);
+  cJSON_AddStringToObject(o, "rover", r->family);
+  cJSON_AddStringToObject(o, "scenario", s->name);
+  cJSON_AddNumberToObject(o, "mass_kg", m->mass_kg);
+  cJSON_AddNumberToObject(o, "avg_power_W", m->avg_power_W);
+  cJSON_AddNumberToObject(o, "energy_J", m->energy_J);
+  cJSON_AddNumberToObject(o, "static_stability_deg", m->static_stability_deg);
+  cJSON_AddNumberToObject(o, "force_angle_min", m->force_angle_min);
+  cJSON_AddNumberToObject(o, "distance_m", m->distance_m);
+  cJSON_AddNumberToObject(o, "mean_speed_m_s", m->mean_speed_m_s);
+  cJSON_AddNumberToObject(o, "mean_slip", m->mean_slip);
+  cJSON_AddNumberToObject(o, "max_sinkage_m", m->max_sinkage_m);
+  cJSON_AddNumberToObject(o, "sim_time_s", m->sim_time_s);
+  cJSON_AddNumberToObject(o, "wall_time_s", m->wall_time_s);
+  cJSON_AddNumberToObject(o, "real_time_factor", m->real_time_factor);
+  cJSON_AddNumberToObject(o, "steps", (double)m->steps);
+  cJSON_AddNumberToObject(o, "dt_s", s->dt_s);
+  cJSON *com = cJSON_AddArrayToObject(o, "com_m");
+  for (int k = 0; k < 3; k++) cJSON_AddItemToArray(com, cJSON_CreateNumber(r->com[k]));
+  cJSON *we = cJSON_AddArrayToObject(o, "wheel_energy_J");
+  for (int w = 0; w < m->nwheel && w < SIM_MAX_WHEEL_METRICS; w++)
+    cJSON_AddItemToArray(we, cJSON_CreateNumber(m->wheel_energy_J[w]));
+  cJSON *parts = cJSON_AddArrayToObject(o, "parts");
+  for (int i = 0; i < r->npart; i++) {
+    cJSON *p = cJSON_CreateObject();
+    cJSON_AddStringToObject(p, "name", r->part[i].name);
+    cJSON_AddStringToObject(p, "body", r->body[r->part[i].body].name);
+    cJSON_AddNumberToObject(p, "mass_kg", r->part[i].mass_kg);
+    cJSON_AddItemToArray(parts, p);
+  }
+  char *text = cJSON_Print(o);
+  cJSON_Delete(o);
+  if (!text) return -1;
+  FILE *f = fopen(path, "w");
+  int rc = -1;
+  if (f) {
+    rc = (fputs(text, f) >= 0 && fputc('\n', f) != EOF) ? 0 : -1;
+    if (fclose(f)) rc = -1;
+  }
+  free(text);
+  return rc;
+}

@@ -1,0 +1,220 @@
+/* params.c - parameter table with libmatheval expressions, resolved in dependency order. */
+#include "params.h"
+
+#include <math.h>
+#include <matheval.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct SimParamEntry {
+  char name[SIM_NAME_MAX];
+  char where[256];
+  double value;
+  int settable;
+  void *eval;   /* libmatheval evaluator, NULL for plain values */
+  int resolved; /* 0 unvisited, 1 in progress, 2 done (for the depth-first resolve) */
+} SimParamEntry;
+
+struct SimParams {
+  SimParamEntry *e;
+  int n, cap;
+};
+
+SimParams *sim_params_create(void) { return calloc(1, sizeof(SimParams)); }
+
+void sim_params_free(SimParams *p) {
+  if (!p) return;
+  for (int i = 0; i < p->n; i++)
+    if (p->e[i].eval) evaluator_destroy(p->e[i].eval);
+  free(p->e);
+  free(p);
+}
+
+static int find(const SimParams *p, const char *name) {
+  for (int i = 0; i < p->n; i++)
+    if (strcmp(p->e[i].name, name) == 0) return i;
+  return -1;
+}
+
+static int valid_name(const char *s) {
+  if (!s[0] || strlen(s) >= SIM_NAME_MAX) return 0;
+  if (!((s[0] >= 'a' && s[0] <= 'z') || (s[0] >= 'A' && s[0] <= 'Z') || s[0] == '_')) return 0;
+  for (const char *c = s; *c; c++)
+    if (!((*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') ||
+          *c == '_'))
+      return 0;
+  return 1;
+}
+
+static SimParamEntry *add_entry(SimParams *p, const char *name, const char *where, char *err,
+                                size_t err_size) {
+  if (!valid_name(name)) {
+    snprintf(err, err_size, "%s: name \"%s\": expected letters, digits and '_' (not first digit)",
+             where, name);
+    return NULL;
+  }
+  if (find(p, name) >= 0) {
+    snprintf(err, err_size, "%s: name \"%s\" is defined twice (first at %s)", where, name,
+             p->e[find(p, name)].where);
+    return NULL;
+  }
+  if (p->n == p->cap) {
+    int cap = p->cap ? 2 * p->cap : 32;
+    SimParamEntry *e = realloc(p->e, (size_t)cap * sizeof *e);
+    if (!e) {
+      snprintf(err, err_size, "%s: out of memory", where);
+      return NULL;
+    }
+    p->e = e;
+    p->cap = cap;
+  }
+  SimParamEntry *en = &p->e[p->n++];
+  memset(en, 0, sizeof *en);
+  snprintf(en->name, sizeof en->name, "%s", name);
+  snprintf(en->where, sizeof en->where, "%s", where);
+  return en;
+}
+
+int sim_params_add_value(SimParams *p, const char *name, double value, int settable,
+                         const char *where, char *err, size_t err_size) {
+  if (!isfinite(value)) {
+    snprintf(err, err_size, "%s: value %g: expected a finite number", where, value);
+    return -1;
+  }
+  SimParamEntry *en = add_entry(p, name, where, err, err_size);
+  if (!en) return -1;
+  en->value = value;
+  en->settable = settable;
+  en->resolved = 2;
+  return 0;
+}
+
+/* libmatheval wants a writable string; returns NULL on a syntax error */
+static void *parse_expr(const char *expr) {
+  size_t len = strlen(expr);
+  char *buf = malloc(len + 1);
+  if (!buf) return NULL;
+  memcpy(buf, expr, len + 1);
+  void *f = evaluator_create(buf);
+  free(buf);
+  return f;
+}
+
+int sim_params_add_expr(SimParams *p, const char *name, const char *expr, const char *where,
+                        char *err, size_t err_size) {
+  void *f = parse_expr(expr);
+  if (!f) {
+    snprintf(err, err_size, "%s: \"%s\": expected a valid arithmetic expression", where, expr);
+    return -1;
+  }
+  SimParamEntry *en = add_entry(p, name, where, err, err_size);
+  if (!en) {
+    evaluator_destroy(f);
+    return -1;
+  }
+  en->eval = f;
+  return 0;
+}
+
+int sim_params_set(SimParams *p, const char *name, double value) {
+  int i = find(p, name);
+  if (i < 0) return -1;
+  if (!p->e[i].settable) return -2;
+  p->e[i].value = value;
+  return 0;
+}
+
+int sim_params_set_internal(SimParams *p, const char *name, double value) {
+  int i = find(p, name);
+  if (i < 0 || p->e[i].eval) return -1;
+  p->e[i].value = value;
+  return 0;
+}
+
+/* evaluates f with values from the table; unresolved dependencies are resolved first. */
+static int eval_with(SimParams *p, void *f, const char *what, const char *where,
+                     const char *expr_text, int depth, double *out, char *err, size_t err_size);
+
+static int resolve_one(SimParams *p, int i, int depth, char *err, size_t err_size) {
+  SimParamEntry *en = &p->e[i];
+  if (en->resolved == 2) return 0;
+  if (en->resolved == 1) {
+    snprintf(err, err_size, "%s: \"%s\": cyclic definition (the name depends on itself)",
+             en->where, en->name);
+    return -1;
+  }
+  en->resolved = 1;
+  double v;
+  if (eval_with(p, en->eval, en->name, en->where, evaluator_get_string(en->eval), depth + 1, &v,
+                err, err_size))
+    return -1;
+  /* entries may have moved if a nested resolve reallocated: they cannot, no adds here */
+  en->value = v;
+  en->resolved = 2;
+  return 0;
+}
+
+static int eval_with(SimParams *p, void *f, const char *what, const char *where,
+                     const char *expr_text, int depth, double *out, char *err, size_t err_size) {
+  char **names = NULL;
+  int count = 0;
+  evaluator_get_variables(f, &names, &count);
+  double vals[64];
+  if (count > 64) {
+    snprintf(err, err_size, "%s: \"%s\": more than 64 names in one expression", where, expr_text);
+    return -1;
+  }
+  for (int k = 0; k < count; k++) {
+    int j = find(p, names[k]);
+    if (j < 0) {
+      snprintf(err, err_size,
+               "%s: \"%s\": unknown name '%s' (expected a parameter or derived name)", where,
+               expr_text, names[k]);
+      return -1;
+    }
+    if (p->e[j].resolved != 2 && resolve_one(p, j, depth, err, err_size)) return -1;
+    vals[k] = p->e[j].value;
+  }
+  double v = evaluator_evaluate(f, count, names, vals);
+  if (!isfinite(v)) {
+    snprintf(err, err_size, "%s: %s = \"%s\" evaluates to %g: expected a finite number", where,
+             what, expr_text, v);
+    return -1;
+  }
+  *out = v;
+  return 0;
+}
+
+int sim_params_resolve(SimParams *p, char *err, size_t err_size) {
+  for (int i = 0; i < p->n; i++)
+    if (p->e[i].eval) p->e[i].resolved = 0;
+  for (int i = 0; i < p->n; i++)
+    if (resolve_one(p, i, 0, err, err_size)) return -1;
+  return 0;
+}
+
+int sim_params_get(const SimParams *p, const char *name, double *value) {
+  int i = find(p, name);
+  if (i < 0) return -1;
+  *value = p->e[i].value;
+  return 0;
+}
+
+int sim_params_count(const SimParams *p) { return p->n; }
+const char *sim_params_name(const SimParams *p, int i) { return p->e[i].name; }
+int sim_params_is_settable(const SimParams *p, int i) { return p->e[i].settable; }
+
+int sim_params_eval(const SimParams *p, const char *expr, const char *where, double *out,
+                    char *err, size_t err_size) {
+  void *f = parse_expr(expr);
+  if (!f) {
+    snprintf(err, err_size, "%s: \"%s\": expected a number or a valid arithmetic expression",
+             where, expr);
+    return -1;
+  }
+  /* the table is resolved: eval_with only reads it */
+  int rc = eval_with((SimParams *)p, f, "expression", where, expr, 0, out, err, err_size);
+  evaluator_destroy(f);
+  return rc;
+}

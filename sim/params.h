@@ -1,0 +1,51 @@
+/* params.h - named design parameters and derived quantities (expressions of them).
+ *
+ * A rover or scenario file declares parameters (numbers a user may override with --set)
+ * and derived quantities (expressions over parameters and other derived names, evaluated
+ * with libmatheval). Names resolve in dependency order; a cyclic or unknown name is an error. */
+#ifndef ROVERLAB_SIM_PARAMS_H
+#define ROVERLAB_SIM_PARAMS_H
+#include <stddef.h>
+
+#define SIM_NAME_MAX 64
+
+typedef struct SimParams SimParams;
+
+/* an empty table; NULL when out of memory. */
+SimParams *sim_params_create(void);
+void sim_params_free(SimParams *p);
+
+/* adds a parameter with a value; settable ones can be changed by sim_params_set.
+ * `where` names the file and JSON path for messages. returns 0, or -1 with err filled. */
+int sim_params_add_value(SimParams *p, const char *name, double value, int settable,
+                         const char *where, char *err, size_t err_size);
+
+/* adds a derived quantity `name = expr`. the expression is parsed here (syntax errors are
+ * reported now); names inside it are checked by sim_params_resolve. */
+int sim_params_add_expr(SimParams *p, const char *name, const char *expr, const char *where,
+                        char *err, size_t err_size);
+
+/* overrides a settable parameter. returns 0; -1 if unknown, -2 if not settable. */
+int sim_params_set(SimParams *p, const char *name, double value);
+
+/* sets any plain value, settable or not (the loader's own names such as total_mass). */
+int sim_params_set_internal(SimParams *p, const char *name, double value);
+
+/* evaluates every derived quantity in dependency order. cyclic or unknown names and
+ * non-finite results are errors naming the expression's `where`. */
+int sim_params_resolve(SimParams *p, char *err, size_t err_size);
+
+/* value of a name after resolve; returns 0, or -1 when the name is unknown. */
+int sim_params_get(const SimParams *p, const char *name, double *value);
+
+/* number of entries and their names, for listings. */
+int sim_params_count(const SimParams *p);
+const char *sim_params_name(const SimParams *p, int i);
+int sim_params_is_settable(const SimParams *p, int i);
+
+/* evaluates a free expression over the resolved table (a file field such as "wheel_radius*2").
+ * unknown names, syntax errors and non-finite results are errors naming `where`. */
+int sim_params_eval(const SimParams *p, const char *expr, const char *where, double *out,
+                    char *err, size_t err_size);
+
+#endif

@@ -1,0 +1,750 @@
+/* run.c - one headless run: the ODE world built from the rover model, the step loop
+ * (controllers, contacts, solver, metrics, telemetry) and the outcome.
+ * Nothing in the step loop allocates: every buffer lives in SimRun. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "run_internal.h"
+#include "stability.h"
+
+#define DEG (M_PI / 180.0)
+
+/* rigid contact: stiffness and damping per contact point, turned into ODE's ERP/CFM.
+ * 2e5 N/m sinks a 6-wheel 300 kg rover on Mars ~1 mm per two-point wheel contact;
+ * 2e3 N s/m is a fraction of the critical damping of a wheel's share of the mass. */
+#define CONTACT_STIFFNESS 2.0e5
+#define CONTACT_DAMPING 2.0e3
+/* the low-pass time constant on accelerations for the force-angle inertial term [s] */
+#define ACC_FILTER_TAU 0.05
+/* a state beyond these is exploding: unstable */
+#define MAX_SPEED 50.0   /* m/s */
+#define MAX_OMEGA 500.0  /* rad/s */
+
+static double now_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void mat_vec(const double R[9], const double v[3], double out[3]) {
+  for (int i = 0; i < 3; i++) out[i] = R[3 * i] * v[0] + R[3 * i + 1] * v[1] + R[3 * i + 2] * v[2];
+}
+
+static void mat_mul(const double A[9], const double B[9], double C[9]) {
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      C[3 * i + j] = A[3 * i] * B[j] + A[3 * i + 1] * B[3 + j] + A[3 * i + 2] * B[6 + j];
+}
+
+static double dot3(const double a[3], const double b[3]) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static void cross3(const double a[3], const double b[3], double c[3]) {
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+static void to_dmatrix(const double R[9], dMatrix3 M) {
+  for (int i = 0; i < 3; i++) {
+    for (int j = 0; j < 3; j++) M[4 * i + j] = R[3 * i + j];
+    M[4 * i + 3] = 0;
+  }
+}
+
+/* rotation taking local +z to the unit vector a (ODE cylinders lie along local z) */
+static void rot_z_to(const double a[3], double R[9]) {
+  double z[3] = {0, 0, 1}, v[3];
+  cross3(z, a, v);
+  double s = sqrt(dot3(v, v)), c = a[2];
+  if (s < 1e-12) {
+    double sign = c > 0 ? 1.0 : -1.0;
+    double I[9] = {1, 0, 0, 0, sign, 0, 0, 0, sign};
+    memcpy(R, I, sizeof I);
+    return;
+  }
+  for (int k = 0; k < 3; k++) v[k] /= s;
+  double t = 1 - c;
+  R[0] = c + v[0] * v[0] * t;
+  R[1] = v[0] * v[1] * t - v[2] * s;
+  R[2] = v[0] * v[2] * t + v[1] * s;
+  R[3] = v[1] * v[0] * t + v[2] * s;
+  R[4] = c + v[1] * v[1] * t;
+  R[5] = v[1] * v[2] * t - v[0] * s;
+  R[6] = v[2] * v[0] * t - v[1] * s;
+  R[7] = v[2] * v[1] * t + v[0] * s;
+  R[8] = c + v[2] * v[2] * t;
+}
+
+/* nominal (rover file) point to world at the start */
+static void place(const SimRun *run, const double p[3], double out[3]) {
+  mat_vec(run->R0, p, out);
+  for (int k = 0; k < 3; k++) out[k] += run->t0[k];
+}
+
+const char *sim_outcome_name(SimOutcome o) {
+  switch (o) {
+    case SIM_RUNNING: return "running";
+    case SIM_COMPLETED: return "completed";
+    case SIM_STUCK: return "stuck";
+    case SIM_TIPPED: return "tipped";
+    case SIM_UNSTABLE: return "unstable";
+    case SIM_TIMEOUT: return "timeout";
+  }
+  return "unknown";
+}
+
+/* start transform: yaw about z, then the ground's tilt; lifted by start[2] along the normal */
+static void start_transform(SimRun *run) {
+  const SimScenario *sc = run->sc;
+  double cy = cos(sc->start_yaw_rad), sy = sin(sc->start_yaw_rad);
+  double Ryaw[9] = {cy, -sy, 0, sy, cy, 0, 0, 0, 1};
+  double Rg[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  if (sc->ground.type == TERRA_GROUND_SLOPE) {
+    double a = sc->ground.slope_rad, ca = cos(a), sa = sin(a);
+    double Rs[9] = {ca, 0, -sa, 0, 1, 0, sa, 0, ca};
+    memcpy(Rg, Rs, sizeof Rg);
+  }
+  mat_mul(Rg, Ryaw, run->R0);
+  double x = sc->start[0], y = sc->start[1];
+  terra_ground_normal(&sc->ground, x, y, run->up0);
+  double h = terra_ground_height(&sc->ground, x, y);
+  run->t0[0] = x + sc->start[2] * run->up0[0];
+  run->t0[1] = y + sc->start[2] * run->up0[1];
+  run->t0[2] = h + sc->start[2] * run->up0[2];
+}
+
+static void build_ground(SimRun *run) {
+  const TerraGround *g = &run->sc->ground;
+  run->nground = 0;
+  if (g->type == TERRA_GROUND_SLOPE) {
+    run->ground[run->nground++] = dCreatePlane(0, -sin(g->slope_rad), 0, cos(g->slope_rad), 0);
+  } else if (g->type == TERRA_GROUND_STEP) {
+    /* the lower level is a plane, the upper one a large box whose top is the other level */
+    double h = g->step_height_m, L = 400.0, H = 20.0;
+    if (h > 0) {
+      run->ground[run->nground++] = dCreatePlane(0, 0, 0, 1, 0);
+      dGeomID b = dCreateBox(0, L, L, H);
+      dGeomSetPosition(b, g->step_x_m + 0.5 * L, 0, h - 0.5 * H);
+      run->ground[run->nground++] = b;
+    } else {
+      run->ground[run->nground++] = dCreatePlane(0, 0, 0, 1, h);
+      dGeomID b = dCreateBox(0, L, L, H);
+      dGeomSetPosition(b, g->step_x_m - 0.5 * L, 0, -0.5 * H);
+      run->ground[run->nground++] = b;
+    }
+  } else {
+    run->ground[run->nground++] = dCreatePlane(0, 0, 0, 1, 0);
+  }
+}
+
+/* position-held hinges at their nominal target (and fixed joints) weld their two bodies into
+ * one solid unless the scenario asks for servos: light brackets between stiff servos are what
+ * makes an iterative solver converge slowly, and a held joint at a fixed target moves nothing */
+static void weld_groups(SimRun *run) {
+  const SimRover *rv = run->rv;
+  for (int b = 0; b < rv->nbody; b++) run->group[b] = b;
+  for (int i = 0; i < rv->njoint; i++) {
+    const SimJoint *j = &rv->joint[i];
+    int weld = j->type == SIM_JOINT_FIXED ||
+               (!run->sc->servo_held_joints && j->type == SIM_JOINT_HINGE &&
+                j->act == SIM_ACT_POSITION && j->act_target_rad == 0.0);
+    run->welded[i] = weld;
+    if (!weld) continue;
+    /* union: relabel the child's group to the parent's */
+    int from = run->group[j->child], to = run->group[j->parent];
+    if (from == to) continue;
+    for (int b = 0; b < rv->nbody; b++)
+      if (run->group[b] == from) run->group[b] = to;
+  }
+  /* compact labels into solid indices, in body order (the chassis' solid is 0) */
+  int map[SIM_MAX_BODIES];
+  for (int b = 0; b < rv->nbody; b++) map[b] = -1;
+  run->nsolid = 0;
+  for (int b = 0; b < rv->nbody; b++) {
+    int g = run->group[b];
+    if (map[g] < 0) map[g] = run->nsolid++;
+    run->group[b] = map[g];
+  }
+}
+
+static void build_bodies(SimRun *run) {
+  const SimRover *rv = run->rv;
+  dMatrix3 R;
+  to_dmatrix(run->R0, R);
+  weld_groups(run);
+  for (int s = 0; s < run->nsolid; s++) {
+    /* mass properties of the solid, about its CoM, in nominal world axes */
+    dMass total;
+    dMassSetZero(&total);
+    double com[3] = {0, 0, 0}, m = 0;
+    for (int i = 0; i < rv->nbody; i++) {
+      if (run->group[i] != s) continue;
+      const SimBody *b = &rv->body[i];
+      dMass mb;
+      dMassSetParameters(&mb, b->mass_kg, 0, 0, 0, b->inertia[0], b->inertia[1], b->inertia[2],
+                         b->inertia[3], b->inertia[4], b->inertia[5]);
+      dMassTranslate(&mb, b->com[0], b->com[1], b->com[2]);
+      dMassAdd(&total, &mb);
+      for (int k = 0; k < 3; k++) com[k] += b->mass_kg * b->com[k];
+      m += b->mass_kg;
+    }
+    for (int k = 0; k < 3; k++) com[k] /= m;
+    dMassTranslate(&total, -com[0], -com[1], -com[2]);
+    /* dMassTranslate leaves round-off in c: the body frame origin is the CoM */
+    total.c[0] = total.c[1] = total.c[2] = 0;
+    dBodyID id = dBodyCreate(run->world);
+    double p[3];
+    place(run, com, p);
+    dBodySetPosition(id, p[0], p[1], p[2]);
+    dBodySetRotation(id, R);
+    dBodySetMass(id, &total);
+    dBodySetAutoDisableFlag(id, 0);
+    run->solid[s] = id;
+    run->solid_mass[s] = m;
+    for (int i = 0; i < rv->nbody; i++)
+      if (run->group[i] == s) run->body[i] = id;
+    /* collision shapes of its bodies, offset from the solid's CoM */
+    for (int i = 0; i < rv->nbody; i++) {
+      if (run->group[i] != s) continue;
+      const SimBody *b = &rv->body[i];
+      const SimShape *sh = &b->shape;
+      run->geom[i] = NULL;
+      if (sh->type == SIM_SHAPE_NONE || !sh->collide) continue;
+      dGeomID g = NULL;
+      if (sh->type == SIM_SHAPE_BOX) g = dCreateBox(0, sh->size[0], sh->size[1], sh->size[2]);
+      else if (sh->type == SIM_SHAPE_CYLINDER) g = dCreateCylinder(0, sh->size[0], sh->size[1]);
+      else g = dCreateSphere(0, sh->size[0]);
+      dGeomSetBody(g, id);
+      dGeomSetOffsetPosition(g, b->ref[0] + sh->offset[0] - com[0],
+                             b->ref[1] + sh->offset[1] - com[1],
+                             b->ref[2] + sh->offset[2] - com[2]);
+      if (sh->type == SIM_SHAPE_CYLINDER) {
+        double Rc[9];
+        dMatrix3 M;
+        rot_z_to(sh->axis, Rc);
+        to_dmatrix(Rc, M);
+        dGeomSetOffsetRotation(g, M);
+      }
+      run->geom[i] = g;
+    }
+  }
+}
+
+static void build_joints(SimRun *run) {
+  const SimRover *rv = run->rv;
+  double h = run->sc->dt_s;
+  for (int i = 0; i < rv->njoint; i++) {
+    const SimJoint *j = &rv->joint[i];
+    run->joint[i] = NULL;
+    if (run->welded[i]) continue;
+    dBodyID child = run->body[j->child], parent = run->body[j->parent];
+    double a[3], ax[3];
+    place(run, j->anchor, a);
+    mat_vec(run->R0, j->axis, ax);
+    dJointID id = NULL;
+    if (j->type == SIM_JOINT_HINGE) {
+      id = dJointCreateHinge(run->world, 0);
+      dJointAttach(id, child, parent);
+      dJointSetHingeAnchor(id, a[0], a[1], a[2]);
+      dJointSetHingeAxis(id, ax[0], ax[1], ax[2]);
+      if (j->passive && run->opt.lock_passive) {
+        dJointSetHingeParam(id, dParamLoStop, 0);
+        dJointSetHingeParam(id, dParamHiStop, 0);
+      } else if (j->has_limits) {
+        dJointSetHingeParam(id, dParamLoStop, j->lo_rad);
+        dJointSetHingeParam(id, dParamHiStop, j->hi_rad);
+        if (j->stop_stiffness > 0) {
+          /* a spring-damper stop: ERP = h k / (h k + c), CFM = 1 / (h k + c) (ODE manual) */
+          double hk = h * j->stop_stiffness, c = j->stop_damping;
+          dJointSetHingeParam(id, dParamStopERP, hk / (hk + c));
+          dJointSetHingeParam(id, dParamStopCFM, 1.0 / (hk + c));
+        }
+      }
+    } else if (j->type == SIM_JOINT_BALL) {
+      id = dJointCreateBall(run->world, 0);
+      dJointAttach(id, child, parent);
+      dJointSetBallAnchor(id, a[0], a[1], a[2]);
+    } else {
+      id = dJointCreateFixed(run->world, 0);
+      dJointAttach(id, child, parent);
+      dJointSetFixed(id);
+    }
+    dJointSetFeedback(id, &run->joint_fb[i]);
+    run->joint[i] = id;
+  }
+}
+
+/* world axis of a hinge now */
+static void hinge_axis(const SimRun *run, int ji, double ax[3]) {
+  dVector3 a;
+  dJointGetHingeAxis(run->joint[ji], a);
+  ax[0] = a[0];
+  ax[1] = a[1];
+  ax[2] = a[2];
+}
+
+void sim_run_set_gravity(SimRun *run, const double g[3]) {
+  dWorldSetGravity(run->world, g[0], g[1], g[2]);
+  run->gmag = sqrt(dot3(g, g));
+  run->grav[0] = g[0];
+  run->grav[1] = g[1];
+  run->grav[2] = g[2];
+}
+
+static void write_header(SimRun *run) {
+  FILE *f = run->opt.telemetry;
+  if (!f) return;
+  fputs("t,x,y,z,roll_deg,pitch_deg,yaw_deg,vx,vy,vz", f);
+  for (int i = 1; i <= run->rv->nwheel; i++)
+    fprintf(f,
+            ",w%d_sinkage_m,w%d_slip,w%d_torque_Nm,w%d_omega_rad_s,w%d_power_W,w%d_fz_N,w%d_fx_N,"
+            "w%d_contact",
+            i, i, i, i, i, i, i, i);
+  fputs(",static_stability_deg,force_angle\n", f);
+}
+
+SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOptions *opt,
+                       char *err, size_t err_size) {
+  SimRun *run = calloc(1, sizeof *run);
+  if (!run) {
+    snprintf(err, err_size, "out of memory creating the run");
+    return NULL;
+  }
+  run->rv = rv;
+  run->sc = sc;
+  if (opt) run->opt = *opt;
+  dInitODE2(0);
+  dAllocateODEDataForThread(dAllocateMaskAll);
+  /* QuickStep draws on a process-wide random state: reset it so that every run is the same */
+  dRandSetSeed(0);
+  run->world = dWorldCreate();
+  run->contact_group = dJointGroupCreate(0);
+  sim_run_set_gravity(run, sc->gravity);
+  dWorldSetQuickStepNumIterations(run->world, sc->solver_iterations);
+  dWorldSetERP(run->world, 0.2);
+  dWorldSetCFM(run->world, getenv("RL_CFM") ? atof(getenv("RL_CFM")) : 1e-9);
+  dWorldSetContactSurfaceLayer(run->world, 1e-4);
+  dWorldSetAutoDisableFlag(run->world, 0);
+  if (getenv("RL_W")) dWorldSetQuickStepW(run->world, atof(getenv("RL_W")));
+  start_transform(run);
+  build_ground(run);
+  build_bodies(run);
+  build_joints(run);
+  /* progress is measured along the start heading, in the horizontal plane */
+  double fwd[3] = {1, 0, 0};
+  mat_vec(run->R0, fwd, run->heading);
+  run->heading[2] = 0;
+  double hn = sqrt(dot3(run->heading, run->heading));
+  for (int k = 0; k < 3; k++) run->heading[k] /= hn;
+  const dReal *p0 = dBodyGetPosition(run->body[0]);
+  for (int k = 0; k < 3; k++) run->start_pos[k] = p0[k];
+  for (int i = 0; i < run->nsolid; i++) {
+    const dReal *v = dBodyGetLinearVel(run->solid[i]);
+    for (int k = 0; k < 3; k++) run->vel_prev[i][k] = v[k];
+  }
+  run->hist_dt = 0.25;
+  run->ssm_rad = NAN;
+  run->beta = NAN;
+  run->m.mass_kg = rv->mass_kg;
+  run->m.static_stability_deg = INFINITY;
+  run->m.force_angle_min = INFINITY;
+  run->m.nwheel = rv->nwheel;
+  run->m.outcome = SIM_RUNNING;
+  write_header(run);
+  run->wall_start = now_s();
+  (void)err;
+  return run;
+}
+
+void sim_run_free(SimRun *run) {
+  if (!run) return;
+  for (int i = 0; i < run->rv->nbody; i++)
+    if (run->geom[i]) dGeomDestroy(run->geom[i]);
+  for (int i = 0; i < run->nground; i++) dGeomDestroy(run->ground[i]);
+  dJointGroupDestroy(run->contact_group);
+  dWorldDestroy(run->world);
+  dCloseODE();
+  free(run);
+}
+
+double sim_run_time(const SimRun *run) { return run->t; }
+const SimMetrics *sim_run_metrics(const SimRun *run) { return &run->m; }
+
+/* commanded forward speed now: zero while settling, then a linear ramp */
+static double speed_command(const SimRun *run) {
+  const SimScenario *sc = run->sc;
+  double td = run->t - sc->settle_s;
+  if (td <= 0) return 0;
+  if (sc->ramp_s > 0 && td < sc->ramp_s) return sc->speed_m_s * td / sc->ramp_s;
+  return sc->speed_m_s;
+}
+
+/* actuators and passive spring-dampers, before the solver */
+static void apply_controls(SimRun *run) {
+  const SimRover *rv = run->rv;
+  double v_cmd = speed_command(run);
+  for (int w = 0; w < rv->nwheel; w++) {
+    const SimJoint *j = &rv->joint[rv->wheel[w].joint];
+    dJointID id = run->joint[rv->wheel[w].joint];
+    /* a PI speed loop on the wheel's rate relative to its carrier, bounded by the motor's
+     * torque-speed curve: linear from the stall torque to zero at the no-load speed when
+     * motoring, the stall torque when braking. The integral stops growing while the
+     * torque is saturated (anti-windup). */
+    double w_cmd = v_cmd / rv->wheel[w].radius_m;
+    if (w_cmd > j->act_speed_rad_s) w_cmd = j->act_speed_rad_s;
+    double omega = dJointGetHingeAngleRate(id);
+    double e = w_cmd - omega;
+    double tau = j->act_kp * e + run->w_integral[w] + j->act_ki * e * run->sc->dt_s;
+    double lim = j->act_torque_Nm;
+    if (tau * omega > 0) lim *= fmax(0.0, 1.0 - fabs(omega) / j->act_speed_rad_s);
+    if (tau > lim) tau = lim;
+    else if (tau < -lim) tau = -lim;
+    else run->w_integral[w] += j->act_ki * e * run->sc->dt_s;
+    run->w_cmd_torque[w] = tau;
+    dJointAddHingeTorque(id, tau);
+  }
+  for (int i = 0; i < rv->njoint; i++) {
+    const SimJoint *j = &rv->joint[i];
+    if (j->type != SIM_JOINT_HINGE || run->welded[i]) continue;
+    dJointID id = run->joint[i];
+    if (j->act == SIM_ACT_POSITION) {
+      double err = j->act_target_rad - dJointGetHingeAngle(id);
+      double vel = j->act_gain * err;
+      if (vel > j->act_speed_rad_s) vel = j->act_speed_rad_s;
+      if (vel < -j->act_speed_rad_s) vel = -j->act_speed_rad_s;
+      dJointSetHingeParam(id, dParamVel, vel);
+      dJointSetHingeParam(id, dParamFMax, j->act_torque_Nm);
+    }
+    if (j->spring_k > 0 || j->damping > 0) {
+      if (j->passive && run->opt.lock_passive) continue;
+      double tau = -j->spring_k * (dJointGetHingeAngle(id) - j->spring_rest_rad) -
+                   j->damping * dJointGetHingeAngleRate(id);
+      dJointAddHingeTorque(id, tau);
+    }
+  }
+}
+
+/* rover-ground contacts into contact joints with feedback */
+static void collide(SimRun *run) {
+  const SimRover *rv = run->rv;
+  dJointGroupEmpty(run->contact_group);
+  run->ncontact = 0;
+  double h = run->sc->dt_s;
+  double ks = getenv("RL_KS") ? atof(getenv("RL_KS")) : CONTACT_STIFFNESS;
+  double kd = getenv("RL_KD") ? atof(getenv("RL_KD")) : CONTACT_DAMPING;
+  double erp = h * ks / (h * ks + kd);
+  double cfm = 1.0 / (h * ks + kd);
+  dContactGeom cg[8];
+  for (int b = 0; b < rv->nbody; b++) {
+    if (!run->geom[b]) continue;
+    for (int g = 0; g < run->nground; g++) {
+      int n = dCollide(run->geom[b], run->ground[g], 8, cg, sizeof cg[0]);
+      if (n > 1 && getenv("RL_MERGE")) {
+        /* one contact per geom pair: deepest depth, depth-weighted point, mean normal */
+        double wsum = 0, pos[3] = {0, 0, 0}, nrm[3] = {0, 0, 0}, dmax = 0;
+        for (int k = 0; k < n; k++) {
+          double wk = cg[k].depth + 1e-9;
+          wsum += wk;
+          for (int q = 0; q < 3; q++) {
+            pos[q] += wk * cg[k].pos[q];
+            nrm[q] += cg[k].normal[q];
+          }
+          if (cg[k].depth > dmax) dmax = cg[k].depth;
+        }
+        double nl = sqrt(dot3(nrm, nrm));
+        for (int q = 0; q < 3; q++) {
+          cg[0].pos[q] = pos[q] / wsum;
+          cg[0].normal[q] = nrm[q] / nl;
+        }
+        cg[0].depth = dmax;
+        n = 1;
+      }
+      for (int k = 0; k < n && run->ncontact < SIM_MAX_CONTACTS; k++) {
+        dContact c;
+        memset(&c, 0, sizeof c);
+        c.geom = cg[k];
+        c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+        c.surface.mu = run->sc->mu;
+        c.surface.soft_erp = erp;
+        c.surface.soft_cfm = cfm;
+        dJointID cj = dJointCreateContact(run->world, run->contact_group, &c);
+        dJointAttach(cj, run->body[b], 0);
+        int ci = run->ncontact++;
+        dJointSetFeedback(cj, &run->contact_fb[ci]);
+        run->contact_body[ci] = b;
+        for (int q = 0; q < 3; q++) {
+          run->contact_pos[ci][q] = cg[k].pos[q];
+          run->contact_normal[ci][q] = cg[k].normal[q];
+        }
+      }
+    }
+  }
+}
+
+/* per-wheel torque, speed, contact forces and slip after the solver */
+static void read_wheels(SimRun *run) {
+  const SimRover *rv = run->rv;
+  for (int w = 0; w < rv->nwheel; w++) {
+    int ji = rv->wheel[w].joint, bi = rv->wheel[w].body;
+    double ax[3];
+    hinge_axis(run, ji, ax);
+    /* the torque the motor applied on the wheel this step (and its reaction on the carrier) */
+    run->w_torque[w] = run->w_cmd_torque[w];
+    run->w_omega[w] = dJointGetHingeAngleRate(run->joint[ji]);
+    run->w_fz[w] = 0;
+    run->w_fx[w] = 0;
+    run->w_contact[w] = SIM_CONTACT_NONE;
+    double nsum[3] = {0, 0, 0}, fsum[3] = {0, 0, 0};
+    for (int c = 0; c < run->ncontact; c++) {
+      if (run->contact_body[c] != bi) continue;
+      const dJointFeedback *cf = &run->contact_fb[c];
+      for (int k = 0; k < 3; k++) {
+        fsum[k] += cf->f1[k];
+        nsum[k] += run->contact_normal[c][k];
+      }
+      run->w_contact[w] = SIM_CONTACT_RIGID;
+    }
+    run->w_slip[w] = 0;
+    if (run->w_contact[w] == SIM_CONTACT_NONE) continue;
+    double nn = sqrt(dot3(nsum, nsum));
+    double n[3] = {nsum[0] / nn, nsum[1] / nn, nsum[2] / nn};
+    if (dot3(fsum, n) < 0)
+      for (int k = 0; k < 3; k++) n[k] = -n[k];
+    /* heading of the wheel on the ground: axle x normal */
+    double fwd[3];
+    cross3(ax, n, fwd);
+    double fl = sqrt(dot3(fwd, fwd));
+    if (fl < 1e-9) continue;
+    for (int k = 0; k < 3; k++) fwd[k] /= fl;
+    run->w_fz[w] = dot3(fsum, n);
+    run->w_fx[w] = dot3(fsum, fwd);
+    /* slip s = 1 - v / (r omega) from the wheel centre's speed along its heading */
+    const dReal *v = dBodyGetLinearVel(run->body[bi]);
+    double vv[3] = {v[0], v[1], v[2]};
+    double vx = dot3(vv, fwd);
+    double rw = rv->wheel[w].radius_m * run->w_omega[w];
+    double s = 0;
+    if (fabs(rw) > 1e-4 && fabs(rw) >= fabs(vx)) s = 1.0 - vx / rw;
+    else if (fabs(vx) > 1e-4) s = rw / vx - 1.0; /* skid when the wheel turns slower */
+    if (s > 1) s = 1;
+    if (s < -1) s = -1;
+    run->w_slip[w] = s;
+  }
+}
+
+/* static margin and force-angle from the current contacts */
+static void stability(SimRun *run) {
+  const SimRover *rv = run->rv;
+  double pts[SIM_STABILITY_MAX_POINTS][3];
+  int n = 0;
+  for (int c = 0; c < run->ncontact && n < SIM_STABILITY_MAX_POINTS; c++) {
+    if (dot3(run->contact_fb[c].f1, run->contact_normal[c]) == 0 &&
+        run->contact_fb[c].f1[0] == 0 && run->contact_fb[c].f1[1] == 0)
+      continue; /* a contact carrying nothing does not support */
+    memcpy(pts[n++], run->contact_pos[c], sizeof pts[0]);
+  }
+  /* CoM and the d'Alembert force and moment of every body */
+  double com[3] = {0, 0, 0}, M = rv->mass_kg;
+  for (int b = 0; b < run->nsolid; b++) {
+    const dReal *p = dBodyGetPosition(run->solid[b]);
+    for (int k = 0; k < 3; k++) com[k] += run->solid_mass[b] * p[k] / M;
+  }
+  double f[3] = {M * run->grav[0], M * run->grav[1], M * run->grav[2]}, mom[3] = {0, 0, 0};
+  for (int b = 0; b < run->nsolid; b++) {
+    const dReal *p = dBodyGetPosition(run->solid[b]);
+    double m = run->solid_mass[b], fa[3], r[3], t[3];
+    for (int k = 0; k < 3; k++) {
+      fa[k] = -m * run->acc_filt[b][k];
+      f[k] += fa[k];
+      r[k] = p[k] - com[k];
+    }
+    cross3(r, fa, t);
+    for (int k = 0; k < 3; k++) mom[k] += t[k];
+  }
+  run->ssm_rad = sim_tipover_margin((const double(*)[3])pts, n, com, run->grav);
+  run->beta = sim_force_angle((const double(*)[3])pts, n, com, f, mom, NULL);
+}
+
+/* filtered body accelerations for the inertial term, by finite differences */
+static void accelerations(SimRun *run) {
+  double h = run->sc->dt_s, a = h / (ACC_FILTER_TAU + h);
+  for (int b = 0; b < run->nsolid; b++) {
+    const dReal *v = dBodyGetLinearVel(run->solid[b]);
+    for (int k = 0; k < 3; k++) {
+      double acc = (v[k] - run->vel_prev[b][k]) / h;
+      run->acc_filt[b][k] += a * (acc - run->acc_filt[b][k]);
+      run->vel_prev[b][k] = v[k];
+    }
+  }
+}
+
+/* non-finite or exploding state */
+static int state_broken(const SimRun *run) {
+  for (int b = 0; b < run->nsolid; b++) {
+    const dReal *p = dBodyGetPosition(run->solid[b]);
+    const dReal *v = dBodyGetLinearVel(run->solid[b]);
+    const dReal *w = dBodyGetAngularVel(run->solid[b]);
+    for (int k = 0; k < 3; k++) {
+      if (!isfinite(p[k]) || !isfinite(v[k]) || !isfinite(w[k])) return 1;
+      if (fabs(v[k]) > MAX_SPEED || fabs(w[k]) > MAX_OMEGA) return 2;
+    }
+  }
+  return 0;
+}
+
+static void euler_deg(const dReal *R, double *roll, double *pitch, double *yaw) {
+  /* ZYX angles of the chassis rotation (ODE rows of 4) */
+  *yaw = atan2(R[4], R[0]) / DEG;
+  double sp = -R[8];
+  if (sp > 1) sp = 1;
+  if (sp < -1) sp = -1;
+  *pitch = asin(sp) / DEG;
+  *roll = atan2(R[9], R[10]) / DEG;
+}
+
+static const char *contact_name(int c) { return c == SIM_CONTACT_RIGID ? "rigid" : "none"; }
+
+static void write_row(SimRun *run) {
+  FILE *f = run->opt.telemetry;
+  if (!f) return;
+  const dReal *p = dBodyGetPosition(run->body[0]);
+  const dReal *v = dBodyGetLinearVel(run->body[0]);
+  double roll, pitch, yaw;
+  euler_deg(dBodyGetRotation(run->body[0]), &roll, &pitch, &yaw);
+  fprintf(f, "%.4f,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f", run->t, p[0], p[1], p[2], roll,
+          pitch, yaw, v[0], v[1], v[2]);
+  for (int w = 0; w < run->rv->nwheel; w++)
+    fprintf(f, ",%.6f,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%s", 0.0, run->w_slip[w], run->w_torque[w],
+            run->w_omega[w], fabs(run->w_torque[w] * run->w_omega[w]), run->w_fz[w], run->w_fx[w],
+            contact_name(run->w_contact[w]));
+  fprintf(f, ",%.4f,%.4f\n", run->ssm_rad / DEG, run->beta);
+}
+
+static SimOutcome finish(SimRun *run, SimOutcome o, const char *reason) {
+  SimMetrics *m = &run->m;
+  m->outcome = o;
+  snprintf(m->reason, sizeof m->reason, "%s", reason);
+  m->sim_time_s = run->t;
+  m->wall_time_s = now_s() - run->wall_start;
+  m->real_time_factor = m->wall_time_s > 0 ? m->sim_time_s / m->wall_time_s : 0;
+  double T = run->t - run->sc->settle_s;
+  m->avg_power_W = T > 0 ? m->energy_J / T : 0;
+  m->distance_m = run->progress_m;
+  m->mean_speed_m_s = T > 0 ? run->progress_m / T : 0;
+  m->mean_slip = run->slip_n ? run->slip_sum / (double)run->slip_n : 0;
+  if (!isfinite(m->static_stability_deg)) m->static_stability_deg = 0;
+  if (!isfinite(m->force_angle_min)) m->force_angle_min = 0;
+  return o;
+}
+
+SimOutcome sim_run_step(SimRun *run) {
+  const SimScenario *sc = run->sc;
+  const SimRover *rv = run->rv;
+  if (run->m.outcome != SIM_RUNNING) return run->m.outcome;
+  double h = sc->dt_s;
+
+  /* controllers, contacts, solver */
+  apply_controls(run);
+  collide(run);
+  if (getenv("RL_DBG") && run->m.steps % 50 == 0) {
+    int cnt[SIM_MAX_BODIES] = {0};
+    for (int c = 0; c < run->ncontact; c++) cnt[run->contact_body[c]]++;
+    fprintf(stderr, "t=%.2f", run->t);
+    for (int w = 0; w < rv->nwheel; w++) fprintf(stderr, " %d", cnt[rv->wheel[w].body]);
+    fprintf(stderr, " depth0 %.5f\n", run->ncontact ? 0.0 : 0.0);
+  }
+  if (getenv("RL_DIRECT")) dWorldStep(run->world, h); else dWorldQuickStep(run->world, h);
+  run->t += h;
+  run->m.steps++;
+
+  /* a broken state ends the run before anything reads it */
+  int broken = state_broken(run);
+  if (broken)
+    return finish(run, SIM_UNSTABLE,
+                  broken == 1 ? "non-finite state" : "exploding state (speed beyond limits)");
+  read_wheels(run);
+  accelerations(run);
+  stability(run);
+
+  /* metrics accumulate after the settling phase */
+  int driving = run->t > sc->settle_s + 0.5 * h;
+  const dReal *p = dBodyGetPosition(run->body[0]);
+  double d[3] = {p[0] - run->start_pos[0], p[1] - run->start_pos[1], p[2] - run->start_pos[2]};
+  run->progress_m = dot3(d, run->heading);
+  if (driving) {
+    for (int w = 0; w < rv->nwheel; w++) {
+      double e = fabs(run->w_torque[w] * run->w_omega[w]) * h;
+      run->m.energy_J += e;
+      if (w < SIM_MAX_WHEEL_METRICS) run->m.wheel_energy_J[w] += e;
+      if (run->w_contact[w] != SIM_CONTACT_NONE) {
+        run->slip_sum += run->w_slip[w];
+        run->slip_n++;
+      }
+    }
+    if (run->ssm_rad / DEG < run->m.static_stability_deg)
+      run->m.static_stability_deg = run->ssm_rad / DEG;
+    if (run->beta < run->m.force_angle_min) run->m.force_angle_min = run->beta;
+  }
+
+  /* telemetry at its rate */
+  if (run->t + 0.5 * h >= run->next_sample_t) {
+    write_row(run);
+    run->next_sample_t += 1.0 / sc->telemetry_hz;
+  }
+
+  /* tipped: the chassis' up axis far from vertical */
+  const dReal *R = dBodyGetRotation(run->body[0]);
+  double up[3] = {R[2], R[6], R[10]};
+  double cos_tilt = -dot3(up, run->grav) / run->gmag;
+  if (cos_tilt < cos(sc->tipped_deg * DEG)) {
+    char why[128];
+    snprintf(why, sizeof why, "chassis tilted %.1f deg from vertical (limit %.1f)",
+             acos(fmax(-1, fmin(1, cos_tilt))) / DEG, sc->tipped_deg);
+    return finish(run, SIM_TIPPED, why);
+  }
+
+  /* stuck: too little progress over the window */
+  if (driving && run->t >= run->next_hist_t) {
+    run->next_hist_t = run->t + run->hist_dt;
+    int cap = SIM_PROGRESS_HISTORY;
+    int win = (int)ceil(sc->stuck_window_s / run->hist_dt);
+    if (win >= cap) win = cap - 1;
+    run->hist[run->hist_n % cap] = run->progress_m;
+    run->hist_n++;
+    double t_ramped = run->t - sc->settle_s - sc->ramp_s;
+    if (run->hist_n > win && t_ramped >= sc->stuck_window_s && sc->speed_m_s > 0) {
+      double before = run->hist[(run->hist_n - 1 - win) % cap];
+      double made = run->progress_m - before;
+      double want = sc->stuck_fraction * sc->speed_m_s * win * run->hist_dt;
+      if (made < want) {
+        char why[160];
+        snprintf(why, sizeof why, "made %.3f m in the last %.1f s (needs %.3f m)", made,
+                 win * run->hist_dt, want);
+        return finish(run, SIM_STUCK, why);
+      }
+    }
+  }
+
+  /* goal, wall clock, duration */
+  if (sc->goal_m > 0 && run->progress_m >= sc->goal_m)
+    return finish(run, SIM_COMPLETED, "reached the goal distance");
+  if (sc->max_wall_s > 0 && (run->m.steps % 64) == 0 && now_s() - run->wall_start > sc->max_wall_s)
+    return finish(run, SIM_TIMEOUT, "wall-clock limit reached");
+  if (run->t >= sc->duration_s - 0.5 * h) {
+    if (sc->goal_m > 0) return finish(run, SIM_TIMEOUT, "duration elapsed before the goal");
+    return finish(run, SIM_COMPLETED, "duration elapsed");
+  }
+  return SIM_RUNNING;
+}
+
+SimOutcome sim_run_to_end(SimRun *run) {
+  SimOutcome o;
+  while ((o = sim_run_step(run)) == SIM_RUNNING) {
+  }
+  return o;
+}

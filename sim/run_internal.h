@@ -1,0 +1,78 @@
+/* run_internal.h - the mutable state of one run (the ODE world and every accumulator).
+ * Visible to tests; users go through sim.h. */
+#ifndef ROVERLAB_SIM_RUN_INTERNAL_H
+#define ROVERLAB_SIM_RUN_INTERNAL_H
+#include <ode/ode.h>
+
+#include "rover.h"
+#include "sim.h"
+
+#define SIM_MAX_CONTACTS 512
+#define SIM_PROGRESS_HISTORY 1024
+
+typedef enum SimContactState { SIM_CONTACT_NONE = 0, SIM_CONTACT_RIGID } SimContactState;
+
+typedef struct SimRun {
+  const SimRover *rv;
+  const SimScenario *sc;
+  SimRunOptions opt;
+  dWorldID world;
+  dJointGroupID contact_group;
+  dBodyID body[SIM_MAX_BODIES];      /* ODE body of each model body (welded ones share) */
+  int nsolid;                        /* ODE bodies after welding */
+  dBodyID solid[SIM_MAX_BODIES];
+  double solid_mass[SIM_MAX_BODIES]; /* [kg] */
+  int group[SIM_MAX_BODIES];         /* model body -> solid index */
+  int welded[SIM_MAX_JOINTS];        /* joint replaced by welding its bodies together */
+  dGeomID geom[SIM_MAX_BODIES];
+  dJointID joint[SIM_MAX_JOINTS];
+  dJointFeedback joint_fb[SIM_MAX_JOINTS];
+  dGeomID ground[2];
+  int nground;
+  double R0[9], t0[3]; /* start transform: world = R0 nominal + t0 */
+  double up0[3];       /* ground normal at the start */
+
+  /* contacts of the last step */
+  int ncontact;
+  int contact_body[SIM_MAX_CONTACTS];
+  dJointFeedback contact_fb[SIM_MAX_CONTACTS];
+  double contact_pos[SIM_MAX_CONTACTS][3];
+  double contact_normal[SIM_MAX_CONTACTS][3];
+
+  /* wheel state after the last step */
+  double w_torque[SIM_MAX_WHEELS]; /* applied by the motor on the wheel about its axis [N m] */
+  double w_omega[SIM_MAX_WHEELS];  /* relative to its carrier [rad/s] */
+  double w_fz[SIM_MAX_WHEELS];     /* ground normal force [N] */
+  double w_fx[SIM_MAX_WHEELS];     /* ground tangential force along the wheel heading [N] */
+  double w_slip[SIM_MAX_WHEELS];
+  double w_integral[SIM_MAX_WHEELS]; /* speed loop integral term [N m] */
+  double w_cmd_torque[SIM_MAX_WHEELS]; /* torque the controller applies this step [N m] */
+  int w_contact[SIM_MAX_WHEELS];
+
+  /* stability of the last step */
+  double ssm_rad, beta;
+  double acc_filt[SIM_MAX_BODIES][3]; /* low-passed body accelerations [m/s^2] */
+  double vel_prev[SIM_MAX_BODIES][3];
+
+  /* progress, stuck detection */
+  double start_pos[3], heading[3];
+  double progress_m;
+  double hist[SIM_PROGRESS_HISTORY];
+  int hist_n;
+  double hist_dt;
+  double next_hist_t;
+
+  double t;
+  double next_sample_t;
+  double slip_sum;
+  long slip_n;
+  double wall_start;
+  double gmag;
+  double grav[3]; /* gravity now (the scenario's unless a test changed it) */
+  SimMetrics m;
+} SimRun;
+
+/* gravity can change during a run (tests raise a slope step by step). */
+void sim_run_set_gravity(SimRun *run, const double g[3]);
+
+#endif

@@ -1,0 +1,238 @@
+/* scenario.c - scenario files: ground, gravity, start pose, drive command, run limits. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "json_read.h"
+#include "params.h"
+#include "sim.h"
+
+#define DEG (M_PI / 180.0)
+
+int sim_override_parse(const char *text, SimOverride *o, char *err, size_t err_size) {
+  const char *eq = strchr(text, '=');
+  if (!eq || eq == text) {
+    snprintf(err, err_size, "--set \"%s\": expected name=value", text);
+    return -1;
+  }
+  size_t n = (size_t)(eq - text);
+  if (n >= sizeof o->name) {
+    snprintf(err, err_size, "--set \"%s\": name too long (at most %zu characters)", text,
+             sizeof o->name - 1);
+    return -1;
+  }
+  memcpy(o->name, text, n);
+  o->name[n] = 0;
+  char *end = NULL;
+  double v = strtod(eq + 1, &end);
+  if (end == eq + 1 || *end != 0 || !isfinite(v)) {
+    snprintf(err, err_size, "--set %s: value \"%s\": expected a finite number", o->name, eq + 1);
+    return -1;
+  }
+  o->value = v;
+  return 0;
+}
+
+static const char *const k_keys[] = {"name", "description", "rover", "parameters", "derived",
+                                     "gravity", "ground", "start", "drive", "duration_s",
+                                     "settle_s", "dt_s", "goal_m", "stuck", "tipped_deg",
+                                     "max_wall_s", "telemetry_hz", "solver_iterations", "held_joints",
+                                     NULL};
+static const char *const k_ground_keys[] = {"type", "friction", "slope_deg", "step_x_m",
+                                            "step_height_m", NULL};
+static const char *const k_start_keys[] = {"position_m", "yaw_deg", NULL};
+static const char *const k_drive_keys[] = {"speed_m_s", "ramp_s", NULL};
+static const char *const k_stuck_keys[] = {"window_s", "fraction", NULL};
+
+/* gravity: a body name, a magnitude (downward) or a vector */
+static int read_gravity(SimJsonCtx *c, const SimParams *p, const cJSON *root, double g[3]) {
+  const cJSON *v = cJSON_GetObjectItemCaseSensitive(root, "gravity");
+  g[0] = g[1] = 0;
+  g[2] = -3.711; /* Mars unless the file says otherwise (REFERENCES B 1.1) */
+  if (!v) return 0;
+  if (cJSON_IsString(v)) {
+    if (strcmp(v->valuestring, "mars") == 0) g[2] = -3.711;
+    else if (strcmp(v->valuestring, "moon") == 0) g[2] = -1.62;
+    else if (strcmp(v->valuestring, "earth") == 0) g[2] = -9.81;
+    else return sim_json_fail(c, "$.gravity", "value \"%s\": expected mars, moon, earth, a magnitude in m/s^2 or a vector", v->valuestring);
+    return 0;
+  }
+  if (cJSON_IsNumber(v)) {
+    double m;
+    if (sim_json_value(c, p, root, "gravity", "$", 1, 0, SIM_POSITIVE, "m/s^2", &m)) return -1;
+    g[2] = -m;
+    return 0;
+  }
+  if (sim_json_vec(c, p, root, "gravity", "$", 1, 3, NULL, g)) return -1;
+  double n = sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  if (!(n > 0)) return sim_json_fail(c, "$.gravity", "value [0, 0, 0]: expected a non-zero vector");
+  return 0;
+}
+
+static int add_params(SimJsonCtx *c, SimParams *p, const cJSON *root) {
+  char where[600], perr[1024];
+  const cJSON *pars = cJSON_GetObjectItemCaseSensitive(root, "parameters");
+  if (pars) {
+    if (sim_json_expect_object(c, pars, "$.parameters")) return -1;
+    for (const cJSON *it = pars->child; it; it = it->next) {
+      char pp[128];
+      sim_json_path_key(pp, sizeof pp, "$.parameters", it->string);
+      if (!cJSON_IsNumber(it)) return sim_json_fail(c, pp, "value of the wrong type: expected a number");
+      snprintf(where, sizeof where, "%s: %s", c->file, pp);
+      if (sim_params_add_value(p, it->string, it->valuedouble, 1, where, perr, sizeof perr)) {
+        c->failed = 1;
+        snprintf(c->err, c->err_size, "%s", perr);
+        return -1;
+      }
+    }
+  }
+  const cJSON *der = cJSON_GetObjectItemCaseSensitive(root, "derived");
+  if (der) {
+    if (sim_json_expect_object(c, der, "$.derived")) return -1;
+    for (const cJSON *it = der->child; it; it = it->next) {
+      char pp[128];
+      sim_json_path_key(pp, sizeof pp, "$.derived", it->string);
+      snprintf(where, sizeof where, "%s: %s", c->file, pp);
+      if (!cJSON_IsString(it)) return sim_json_fail(c, pp, "value of the wrong type: expected an expression string");
+      if (sim_params_add_expr(p, it->string, it->valuestring, where, perr, sizeof perr)) {
+        c->failed = 1;
+        snprintf(c->err, c->err_size, "%s", perr);
+        return -1;
+      }
+    }
+  }
+  return 0;
+}
+
+static int load_scenario(SimJsonCtx *c, const cJSON *root, const SimOverride *ovr, int novr,
+                         int *used, SimScenario *s) {
+  if (sim_json_check_keys(c, root, "$", k_keys)) return -1;
+  SimParams *p = sim_params_create();
+  if (!p) return sim_json_fail(c, "$", "out of memory");
+  s->params = p;
+  if (sim_json_string(c, root, "name", "$", 1, NULL, s->name, sizeof s->name)) return -1;
+  if (sim_json_string(c, root, "rover", "$", 1, NULL, s->rover, sizeof s->rover)) return -1;
+  if (add_params(c, p, root)) return -1;
+  for (int i = 0; i < novr; i++)
+    if (sim_params_set(p, ovr[i].name, ovr[i].value) == 0 && used) used[i] = 1;
+  char perr[1024];
+  if (sim_params_resolve(p, perr, sizeof perr)) {
+    c->failed = 1;
+    snprintf(c->err, c->err_size, "%s", perr);
+    return -1;
+  }
+  if (read_gravity(c, p, root, s->gravity)) return -1;
+  /* ground */
+  const cJSON *g = cJSON_GetObjectItemCaseSensitive(root, "ground");
+  if (!g) return sim_json_fail(c, "$.ground", "missing required field: expected a ground object");
+  if (sim_json_check_keys(c, g, "$.ground", k_ground_keys)) return -1;
+  char type[32];
+  if (sim_json_string(c, g, "type", "$.ground", 1, NULL, type, sizeof type)) return -1;
+  if (sim_json_value(c, p, g, "friction", "$.ground", 1, 0, SIM_POSITIVE, NULL, &s->mu)) return -1;
+  s->ground = terra_ground_default();
+  if (strcmp(type, "plane") == 0) {
+    s->ground.type = TERRA_GROUND_PLANE;
+  } else if (strcmp(type, "slope") == 0) {
+    double a;
+    s->ground.type = TERRA_GROUND_SLOPE;
+    if (sim_json_value(c, p, g, "slope_deg", "$.ground", 1, 0, SIM_ANY, "deg", &a)) return -1;
+    if (!(fabs(a) < 80)) return sim_json_fail(c, "$.ground.slope_deg", "value %g: expected an angle within (-80, 80) degrees", a);
+    s->ground.slope_rad = a * DEG;
+  } else if (strcmp(type, "step") == 0) {
+    s->ground.type = TERRA_GROUND_STEP;
+    if (sim_json_value(c, p, g, "step_x_m", "$.ground", 1, 0, SIM_ANY, "m", &s->ground.step_x_m) ||
+        sim_json_value(c, p, g, "step_height_m", "$.ground", 1, 0, SIM_ANY, "m", &s->ground.step_height_m))
+      return -1;
+    if (s->ground.step_height_m == 0) return sim_json_fail(c, "$.ground.step_height_m", "value 0: expected a non-zero step height in m");
+  } else {
+    return sim_json_fail(c, "$.ground.type", "value \"%s\": expected one of plane, slope, step", type);
+  }
+  /* start pose */
+  const cJSON *st = cJSON_GetObjectItemCaseSensitive(root, "start");
+  static const double start_dflt[3] = {0, 0, 0.005};
+  double yaw = 0;
+  if (st) {
+    if (sim_json_check_keys(c, st, "$.start", k_start_keys) ||
+        sim_json_vec(c, p, st, "position_m", "$.start", 0, 3, start_dflt, s->start) ||
+        sim_json_value(c, p, st, "yaw_deg", "$.start", 0, 0, SIM_ANY, "deg", &yaw))
+      return -1;
+    if (s->start[2] < 0) return sim_json_fail(c, "$.start.position_m[2]", "value %g: expected a height above the ground >= 0 m", s->start[2]);
+  } else {
+    memcpy(s->start, start_dflt, sizeof s->start);
+  }
+  s->start_yaw_rad = yaw * DEG;
+  /* drive command */
+  const cJSON *dr = cJSON_GetObjectItemCaseSensitive(root, "drive");
+  if (!dr) return sim_json_fail(c, "$.drive", "missing required field: expected {\"speed_m_s\": ...}");
+  if (sim_json_check_keys(c, dr, "$.drive", k_drive_keys) ||
+      sim_json_value(c, p, dr, "speed_m_s", "$.drive", 1, 0, SIM_NONNEG, "m/s", &s->speed_m_s) ||
+      sim_json_value(c, p, dr, "ramp_s", "$.drive", 0, 1.0, SIM_NONNEG, "s", &s->ramp_s))
+    return -1;
+  /* run limits */
+  double iters;
+  if (sim_json_value(c, p, root, "duration_s", "$", 1, 0, SIM_POSITIVE, "s", &s->duration_s) ||
+      sim_json_value(c, p, root, "settle_s", "$", 0, 1.0, SIM_NONNEG, "s", &s->settle_s) ||
+      sim_json_value(c, p, root, "dt_s", "$", 0, 0.005, SIM_POSITIVE, "s", &s->dt_s) ||
+      sim_json_value(c, p, root, "goal_m", "$", 0, 0, SIM_NONNEG, "m", &s->goal_m) ||
+      sim_json_value(c, p, root, "tipped_deg", "$", 0, 80, SIM_POSITIVE, "deg", &s->tipped_deg) ||
+      sim_json_value(c, p, root, "max_wall_s", "$", 0, 0, SIM_NONNEG, "s", &s->max_wall_s) ||
+      sim_json_value(c, p, root, "telemetry_hz", "$", 0, 10, SIM_POSITIVE, "Hz", &s->telemetry_hz) ||
+      sim_json_value(c, p, root, "solver_iterations", "$", 0, 20, SIM_POSITIVE, NULL, &iters))
+    return -1;
+  if (s->dt_s > 0.05) return sim_json_fail(c, "$.dt_s", "value %g: expected a time step of at most 0.05 s", s->dt_s);
+  if (s->settle_s >= s->duration_s) return sim_json_fail(c, "$.settle_s", "value %g: expected less than duration_s (%g)", s->settle_s, s->duration_s);
+  if (iters > 1000 || iters != floor(iters)) return sim_json_fail(c, "$.solver_iterations", "value %g: expected a whole number from 1 to 1000", iters);
+  s->solver_iterations = (int)iters;
+  char held[16];
+  if (sim_json_string(c, root, "held_joints", "$", 0, "weld", held, sizeof held)) return -1;
+  if (strcmp(held, "weld") == 0) s->servo_held_joints = 0;
+  else if (strcmp(held, "servo") == 0) s->servo_held_joints = 1;
+  else return sim_json_fail(c, "$.held_joints", "value \"%s\": expected weld or servo", held);
+  const cJSON *sk = cJSON_GetObjectItemCaseSensitive(root, "stuck");
+  s->stuck_window_s = 10;
+  s->stuck_fraction = 0.1;
+  if (sk && (sim_json_check_keys(c, sk, "$.stuck", k_stuck_keys) ||
+             sim_json_value(c, p, sk, "window_s", "$.stuck", 0, 10, SIM_POSITIVE, "s", &s->stuck_window_s) ||
+             sim_json_value(c, p, sk, "fraction", "$.stuck", 0, 0.1, SIM_UNIT, NULL, &s->stuck_fraction)))
+    return -1;
+  return 0;
+}
+
+static SimScenario *finish(SimJsonCtx *c, cJSON *root, const char *name, const SimOverride *ovr,
+                           int novr, int *used) {
+  if (!root) return NULL;
+  SimScenario *s = calloc(1, sizeof *s);
+  if (!s) {
+    cJSON_Delete(root);
+    snprintf(c->err, c->err_size, "%s: out of memory", name);
+    return NULL;
+  }
+  snprintf(s->file, sizeof s->file, "%s", name);
+  int rc = load_scenario(c, root, ovr, novr, used, s);
+  cJSON_Delete(root);
+  if (rc) {
+    sim_scenario_free(s);
+    return NULL;
+  }
+  return s;
+}
+
+SimScenario *sim_scenario_load(const char *path, const SimOverride *ovr, int novr, int *used,
+                               char *err, size_t err_size) {
+  SimJsonCtx c = {path, err, err_size, 0};
+  return finish(&c, sim_json_load_file(&c, path), path, ovr, novr, used);
+}
+
+SimScenario *sim_scenario_load_text(const char *name, const char *text, size_t len,
+                                    const SimOverride *ovr, int novr, int *used, char *err,
+                                    size_t err_size) {
+  SimJsonCtx c = {name, err, err_size, 0};
+  return finish(&c, sim_json_parse_text(&c, text, len), name, ovr, novr, used);
+}
+
+void sim_scenario_free(SimScenario *s) {
+  if (!s) return;
+  sim_params_free(s->params);
+  free(s);
+}

@@ -1,0 +1,142 @@
+/* sim.h - roverlab's simulation library: load a rover and a scenario, run it headless,
+ * read its metrics. Units are SI throughout (angles in radians unless a name says _deg).
+ *
+ *   char err[1024];
+ *   SimScenario *sc = sim_scenario_load("assets/scenarios/flat_hard.json", NULL, 0, NULL, err, sizeof err);
+ *   SimRover *rv = sim_rover_load("assets/rovers/exomars.json", NULL, 0, err, sizeof err);
+ *   SimRun *run = sim_run_create(rv, sc, NULL, err, sizeof err);
+ *   sim_run_to_end(run);
+ *   printf("%s %.2f W\n", sim_outcome_name(sim_run_metrics(run)->outcome),
+ *          sim_run_metrics(run)->avg_power_W);
+ *   sim_run_free(run); sim_rover_free(rv); sim_scenario_free(sc);
+ *
+ * Loaders return NULL and fill err ("file: JSON path: value: expected ...") on bad input.
+ * A run never aborts: a non-finite or exploding state ends it with outcome "unstable". */
+#ifndef ROVERLAB_SIM_H
+#define ROVERLAB_SIM_H
+#include <stddef.h>
+#include <stdio.h>
+
+#include "terra.h"
+
+#define SIM_OVERRIDE_NAME_MAX 64
+
+/* one --set name=value */
+typedef struct SimOverride {
+  char name[SIM_OVERRIDE_NAME_MAX];
+  double value;
+} SimOverride;
+
+/* parses "name=value" into o; returns 0, or -1 with err filled. */
+int sim_override_parse(const char *text, SimOverride *o, char *err, size_t err_size);
+
+/* ---- rover ---------------------------------------------------------------------------- */
+typedef struct SimRover SimRover;
+
+/* loads and validates a rover file, applying the overrides (unknown names are errors). */
+SimRover *sim_rover_load(const char *path, const SimOverride *ovr, int novr, char *err,
+                         size_t err_size);
+/* the same from text in memory; `name` stands for the file in messages. */
+SimRover *sim_rover_load_text(const char *name, const char *text, size_t len,
+                              const SimOverride *ovr, int novr, char *err, size_t err_size);
+void sim_rover_free(SimRover *r);
+
+const char *sim_rover_family(const SimRover *r);
+double sim_rover_mass(const SimRover *r);           /* [kg] */
+void sim_rover_com(const SimRover *r, double com[3]); /* nominal pose [m] */
+int sim_rover_wheel_count(const SimRover *r);
+int sim_rover_part_count(const SimRover *r);
+const char *sim_rover_part(const SimRover *r, int i, double *mass_kg);
+/* value of a parameter or derived name; returns 0, or -1 if unknown */
+int sim_rover_param(const SimRover *r, const char *name, double *value);
+
+/* ---- scenario ------------------------------------------------------------------------- */
+typedef struct SimScenario {
+  char name[64];
+  char file[512];
+  char rover[256];        /* rover family name or file */
+  TerraGround ground;
+  double mu;              /* Coulomb friction, rover-ground */
+  double gravity[3];      /* [m/s^2], world */
+  double duration_s;      /* simulated time including settling */
+  double settle_s;        /* wheels held still at the start; metrics start after it */
+  double dt_s;            /* time step */
+  double speed_m_s;       /* commanded forward speed */
+  double ramp_s;          /* speed ramp after settling */
+  double start[3];        /* rover reference point (x, y, height above ground) [m] */
+  double start_yaw_rad;
+  double telemetry_hz;    /* telemetry rows per simulated second */
+  double goal_m;          /* distance that completes the run; 0 = run for the duration */
+  double stuck_window_s;  /* stuck: progress below stuck_fraction * speed over this window */
+  double stuck_fraction;
+  double tipped_deg;      /* tipped: chassis up axis this far from vertical */
+  double max_wall_s;      /* timeout: wall-clock limit, 0 = none */
+  int solver_iterations;  /* ODE QuickStep iterations */
+  int servo_held_joints;  /* 1: position-held joints are ODE hinges with servos;
+                             0: welded (their bodies merged) while their target is fixed */
+  void *params;           /* the scenario's own parameters (SimParams) */
+} SimScenario;
+
+/* loads a scenario. Overrides whose names are scenario parameters are applied and flagged in
+ * used[i] (may be NULL); the others are left for the rover. */
+SimScenario *sim_scenario_load(const char *path, const SimOverride *ovr, int novr, int *used,
+                               char *err, size_t err_size);
+SimScenario *sim_scenario_load_text(const char *name, const char *text, size_t len,
+                                    const SimOverride *ovr, int novr, int *used, char *err,
+                                    size_t err_size);
+void sim_scenario_free(SimScenario *s);
+
+/* ---- run ------------------------------------------------------------------------------ */
+typedef enum SimOutcome {
+  SIM_RUNNING = 0,
+  SIM_COMPLETED,
+  SIM_STUCK,
+  SIM_TIPPED,
+  SIM_UNSTABLE,
+  SIM_TIMEOUT
+} SimOutcome;
+const char *sim_outcome_name(SimOutcome o);
+
+typedef struct SimRunOptions {
+  FILE *telemetry;        /* CSV stream, or NULL for none */
+  int lock_passive;       /* passive joints held rigid (tests) */
+} SimRunOptions;
+
+#define SIM_MAX_WHEEL_METRICS 8
+
+typedef struct SimMetrics {
+  SimOutcome outcome;
+  char reason[256];          /* why the run ended, in words */
+  double mass_kg;
+  double avg_power_W;        /* sum over wheels of (1/T) int |tau omega| dt, T after settling */
+  double energy_J;           /* sum over wheels of int |tau omega| dt */
+  double static_stability_deg; /* min over the run of the tip-over angle margin */
+  double force_angle_min;    /* min over the run of Papadopoulos-Rey beta [N m] */
+  double distance_m;         /* progress along the start heading, horizontal */
+  double mean_slip;          /* mean over wheels in contact and time */
+  double max_sinkage_m;      /* 0 on rigid ground */
+  double sim_time_s, wall_time_s, real_time_factor;
+  double mean_speed_m_s;     /* distance / driving time */
+  long steps;
+  int nwheel;
+  double wheel_energy_J[SIM_MAX_WHEEL_METRICS];
+} SimMetrics;
+
+typedef struct SimRun SimRun;
+
+/* builds the ODE world of the rover in the scenario; NULL with err on failure. */
+SimRun *sim_run_create(const SimRover *r, const SimScenario *s, const SimRunOptions *opt,
+                       char *err, size_t err_size);
+/* one time step; returns the outcome so far (SIM_RUNNING while it goes on). */
+SimOutcome sim_run_step(SimRun *run);
+/* steps until the run ends; returns its outcome. */
+SimOutcome sim_run_to_end(SimRun *run);
+const SimMetrics *sim_run_metrics(const SimRun *run);
+double sim_run_time(const SimRun *run);
+void sim_run_free(SimRun *run);
+
+/* metrics.json: the metrics plus the rover's parts. returns 0, -1 on I/O error. */
+int sim_metrics_write_json(const SimMetrics *m, const SimRover *r, const SimScenario *s,
+                           const char *path);
+
+#endif

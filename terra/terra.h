@@ -1,0 +1,31 @@
+/* terra.h - the ground: terrain descriptions and their analytic height and normal queries.
+ * Units: SI; x forward, y left, z up. terra knows no rover. */
+#ifndef ROVERLAB_TERRA_H
+#define ROVERLAB_TERRA_H
+
+typedef enum TerraGroundType {
+  TERRA_GROUND_PLANE = 0, /* z = 0 */
+  TERRA_GROUND_SLOPE,     /* z = x tan(slope), rising along +x */
+  TERRA_GROUND_STEP       /* z = 0 for x < step_x, z = step_height beyond (negative: down) */
+} TerraGroundType;
+
+typedef struct TerraGround {
+  TerraGroundType type;
+  double slope_rad;     /* slope angle, (-pi/2, pi/2) */
+  double step_x_m;      /* position of the step edge along x */
+  double step_height_m; /* height of the step, positive up */
+} TerraGround;
+
+/* a flat plane at z = 0. */
+TerraGround terra_ground_default(void);
+
+/* surface height at (x, y) [m]. */
+double terra_ground_height(const TerraGround *g, double x, double y);
+
+/* outward unit normal at (x, y); at a step edge, that of the lower side. */
+void terra_ground_normal(const TerraGround *g, double x, double y, double n[3]);
+
+/* name of a ground type ("plane", "slope", "step"); NULL for an invalid value. */
+const char *terra_ground_type_name(TerraGroundType t);
+
+#endif
