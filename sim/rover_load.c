@@ -139,7 +139,7 @@ static int read_part(SimJsonCtx *c, SimRover *r, int bi, const cJSON *o, const c
       return -1;
     pt->mass_kg = sim_mass_actuator(tau, m0, kt);
     /* a compact motor-gearbox: a solid sphere of radius 0.05 m, I = 2/5 m r^2 */
-    pt->inertia[0] = pt->inertia[1] = pt->inertia[2] = 0.4 * pt->mass_kg * (getenv("RL_AR") ? atof(getenv("RL_AR")) : 0.05) * (getenv("RL_AR") ? atof(getenv("RL_AR")) : 0.05);
+    pt->inertia[0] = pt->inertia[1] = pt->inertia[2] = 0.4 * pt->mass_kg * 0.05 * 0.05;
   } else {
     return sim_json_fail(c, sim_json_path_key(pp, sizeof pp, path, "type"),
                          "value \"%s\": expected one of fixed, wheel, link, actuator", type);

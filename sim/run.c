@@ -327,10 +327,9 @@ SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOp
   sim_run_set_gravity(run, sc->gravity);
   dWorldSetQuickStepNumIterations(run->world, sc->solver_iterations);
   dWorldSetERP(run->world, 0.2);
-  dWorldSetCFM(run->world, getenv("RL_CFM") ? atof(getenv("RL_CFM")) : 1e-9);
+  dWorldSetCFM(run->world, 1e-9);
   dWorldSetContactSurfaceLayer(run->world, 1e-4);
   dWorldSetAutoDisableFlag(run->world, 0);
-  if (getenv("RL_W")) dWorldSetQuickStepW(run->world, atof(getenv("RL_W")));
   start_transform(run);
   build_ground(run);
   build_bodies(run);
@@ -435,35 +434,13 @@ static void collide(SimRun *run) {
   dJointGroupEmpty(run->contact_group);
   run->ncontact = 0;
   double h = run->sc->dt_s;
-  double ks = getenv("RL_KS") ? atof(getenv("RL_KS")) : CONTACT_STIFFNESS;
-  double kd = getenv("RL_KD") ? atof(getenv("RL_KD")) : CONTACT_DAMPING;
-  double erp = h * ks / (h * ks + kd);
-  double cfm = 1.0 / (h * ks + kd);
+  double erp = h * CONTACT_STIFFNESS / (h * CONTACT_STIFFNESS + CONTACT_DAMPING);
+  double cfm = 1.0 / (h * CONTACT_STIFFNESS + CONTACT_DAMPING);
   dContactGeom cg[8];
   for (int b = 0; b < rv->nbody; b++) {
     if (!run->geom[b]) continue;
     for (int g = 0; g < run->nground; g++) {
       int n = dCollide(run->geom[b], run->ground[g], 8, cg, sizeof cg[0]);
-      if (n > 1 && getenv("RL_MERGE")) {
-        /* one contact per geom pair: deepest depth, depth-weighted point, mean normal */
-        double wsum = 0, pos[3] = {0, 0, 0}, nrm[3] = {0, 0, 0}, dmax = 0;
-        for (int k = 0; k < n; k++) {
-          double wk = cg[k].depth + 1e-9;
-          wsum += wk;
-          for (int q = 0; q < 3; q++) {
-            pos[q] += wk * cg[k].pos[q];
-            nrm[q] += cg[k].normal[q];
-          }
-          if (cg[k].depth > dmax) dmax = cg[k].depth;
-        }
-        double nl = sqrt(dot3(nrm, nrm));
-        for (int q = 0; q < 3; q++) {
-          cg[0].pos[q] = pos[q] / wsum;
-          cg[0].normal[q] = nrm[q] / nl;
-        }
-        cg[0].depth = dmax;
-        n = 1;
-      }
       for (int k = 0; k < n && run->ncontact < SIM_MAX_CONTACTS; k++) {
         dContact c;
         memset(&c, 0, sizeof c);
@@ -651,14 +628,7 @@ SimOutcome sim_run_step(SimRun *run) {
   /* controllers, contacts, solver */
   apply_controls(run);
   collide(run);
-  if (getenv("RL_DBG") && run->m.steps % 50 == 0) {
-    int cnt[SIM_MAX_BODIES] = {0};
-    for (int c = 0; c < run->ncontact; c++) cnt[run->contact_body[c]]++;
-    fprintf(stderr, "t=%.2f", run->t);
-    for (int w = 0; w < rv->nwheel; w++) fprintf(stderr, " %d", cnt[rv->wheel[w].body]);
-    fprintf(stderr, " depth0 %.5f\n", run->ncontact ? 0.0 : 0.0);
-  }
-  if (getenv("RL_DIRECT")) dWorldStep(run->world, h); else dWorldQuickStep(run->world, h);
+  dWorldQuickStep(run->world, h);
   run->t += h;
   run->m.steps++;
 
