@@ -334,10 +334,9 @@ SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOp
   build_ground(run);
   build_bodies(run);
   build_joints(run);
-  /* progress is measured along the start heading, in the horizontal plane */
+  /* progress is measured along the start heading (along the slope on a slope) */
   double fwd[3] = {1, 0, 0};
   mat_vec(run->R0, fwd, run->heading);
-  run->heading[2] = 0;
   double hn = sqrt(dot3(run->heading, run->heading));
   for (int k = 0; k < 3; k++) run->heading[k] /= hn;
   const dReal *p0 = dBodyGetPosition(run->body[0]);

@@ -112,7 +112,7 @@ typedef struct SimMetrics {
   double energy_J;           /* sum over wheels of int |tau omega| dt */
   double static_stability_deg; /* min over the run of the tip-over angle margin */
   double force_angle_min;    /* min over the run of Papadopoulos-Rey beta [N m] */
-  double distance_m;         /* progress along the start heading, horizontal */
+  double distance_m;         /* progress along the start heading (along the ground) */
   double mean_slip;          /* mean over wheels in contact and time */
   double max_sinkage_m;      /* 0 on rigid ground */
   double sim_time_s, wall_time_s, real_time_factor;
