@@ -14,3 +14,6 @@ add_test(NAME sim_static_equilibrium COMMAND test_statics)
 
 roverlab_test(test_tipover sim/test_tipover.c)
 add_test(NAME sim_tipover_exomars COMMAND test_tipover exomars)
+
+roverlab_test(test_power sim/test_power.c)
+add_test(NAME sim_power_slope COMMAND test_power)
