@@ -86,6 +86,8 @@ static void place(const SimRun *run, const double p[3], double out[3]) {
   for (int k = 0; k < 3; k++) out[k] += run->t0[k];
 }
 
+static void collide(SimRun *run);
+
 const char *sim_outcome_name(SimOutcome o) {
   switch (o) {
     case SIM_RUNNING: return "running";
@@ -308,6 +310,44 @@ static void write_header(SimRun *run) {
   fputs(",static_stability_deg,force_angle\n", f);
 }
 
+/* ODE sizes its step arenas and threading job lists on the first step. Reserve generously and
+ * take that first step here, on a saved state that is then put back, so that the step loop
+ * never allocates; the random seed is reset after it. */
+static void warm_up(SimRun *run) {
+  dWorldStepReserveInfo policy;
+  memset(&policy, 0, sizeof policy);
+  policy.struct_size = sizeof policy;
+  policy.reserve_factor = 1.5f;
+  policy.reserve_minimum = 4u << 20; /* bytes: a rover with hundreds of contacts fits */
+  dWorldSetStepMemoryReservationPolicy(run->world, &policy);
+  dReal pos[SIM_MAX_BODIES][3], quat[SIM_MAX_BODIES][4], v[SIM_MAX_BODIES][3],
+      w[SIM_MAX_BODIES][3];
+  for (int i = 0; i < run->nsolid; i++) {
+    memcpy(pos[i], dBodyGetPosition(run->solid[i]), sizeof pos[i]);
+    memcpy(quat[i], dBodyGetQuaternion(run->solid[i]), sizeof quat[i]);
+    memcpy(v[i], dBodyGetLinearVel(run->solid[i]), sizeof v[i]);
+    memcpy(w[i], dBodyGetAngularVel(run->solid[i]), sizeof w[i]);
+  }
+  collide(run);
+  dWorldQuickStep(run->world, run->sc->dt_s);
+  /* the contact group's arenas too: as many contact joints as a step may ever create */
+  dJointGroupEmpty(run->contact_group);
+  dContact c;
+  memset(&c, 0, sizeof c);
+  for (int i = 0; i < SIM_MAX_CONTACTS; i++) dJointCreateContact(run->world, run->contact_group, &c);
+  dJointGroupEmpty(run->contact_group);
+  run->ncontact = 0;
+  for (int i = 0; i < run->nsolid; i++) {
+    dBodySetPosition(run->solid[i], pos[i][0], pos[i][1], pos[i][2]);
+    dBodySetQuaternion(run->solid[i], quat[i]);
+    dBodySetLinearVel(run->solid[i], v[i][0], v[i][1], v[i][2]);
+    dBodySetAngularVel(run->solid[i], w[i][0], w[i][1], w[i][2]);
+    dBodySetForce(run->solid[i], 0, 0, 0);
+    dBodySetTorque(run->solid[i], 0, 0, 0);
+  }
+  dRandSetSeed(0);
+}
+
 SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOptions *opt,
                        char *err, size_t err_size) {
   SimRun *run = calloc(1, sizeof *run);
@@ -353,6 +393,7 @@ SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOp
   run->m.force_angle_min = INFINITY;
   run->m.nwheel = rv->nwheel;
   run->m.outcome = SIM_RUNNING;
+  warm_up(run);
   write_header(run);
   run->wall_start = now_s();
   (void)err;

@@ -17,3 +17,12 @@ add_test(NAME sim_tipover_exomars COMMAND test_tipover exomars)
 
 roverlab_test(test_power sim/test_power.c)
 add_test(NAME sim_power_slope COMMAND test_power)
+
+roverlab_test(test_determinism sim/test_determinism.c)
+add_test(NAME sim_determinism COMMAND test_determinism)
+
+# interposes malloc: not under the sanitizers, which own the allocator
+if(NOT ROVERLAB_SANITIZE)
+  roverlab_test(test_noalloc sim/test_noalloc.c)
+  add_test(NAME sim_no_allocation_in_step COMMAND test_noalloc)
+endif()
