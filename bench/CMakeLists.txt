@@ -1,1 +1,5 @@
-
+add_executable(bench_sim bench_sim.c)
+target_link_libraries(bench_sim PRIVATE roverlab_static)
+target_include_directories(bench_sim PRIVATE ${CMAKE_SOURCE_DIR}/sim)
+target_compile_definitions(bench_sim PRIVATE ROVERLAB_ASSETS_BUILD="${ROVERLAB_ASSETS_BUILD}")
+target_compile_options(bench_sim PRIVATE ${ROVERLAB_WARNINGS})

@@ -668,7 +668,9 @@ SimOutcome sim_run_step(SimRun *run) {
   /* controllers, contacts, solver */
   apply_controls(run);
   collide(run);
+  double t_ode = now_s();
   dWorldQuickStep(run->world, h);
+  run->ode_wall_s += now_s() - t_ode;
   run->t += h;
   run->m.steps++;
 

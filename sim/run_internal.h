@@ -67,6 +67,7 @@ typedef struct SimRun {
   double slip_sum;
   long slip_n;
   double wall_start;
+  double ode_wall_s; /* wall time inside ODE's step [s] */
   double gmag;
   double grav[3]; /* gravity now (the scenario's unless a test changed it) */
   SimMetrics m;
