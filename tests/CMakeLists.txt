@@ -26,3 +26,6 @@ if(NOT ROVERLAB_SANITIZE)
   roverlab_test(test_noalloc sim/test_noalloc.c)
   add_test(NAME sim_no_allocation_in_step COMMAND test_noalloc)
 endif()
+
+roverlab_test(test_step sim/test_step.c)
+add_test(NAME sim_step_climbing COMMAND test_step)

@@ -1,0 +1,32 @@
+/* test_step.c - step climbing on hard ground with mu = 1.0: rocker_bogie climbs a step of one
+ * wheel diameter and is stuck at 2.5 diameters (the rocker-bogie limit is about 2 diameters). */
+#include <stdio.h>
+
+#include "ensure.h"
+#include "testutil.h"
+
+static SimOutcome climb(const char *family, double diameters, double *dist) {
+  SimRover *rv = tu_rover(family, NULL, 0);
+  double d = 2 * rv->wheel[0].radius_m;
+  SimOverride o[2] = {{"step_height", diameters * d}, {"mu", 1.0}};
+  SimScenario *sc = tu_scenario("plane_step", o, 2);
+  SimRun *run = tu_run(rv, sc, NULL);
+  SimOutcome out = sim_run_to_end(run);
+  const SimMetrics *m = sim_run_metrics(run);
+  *dist = m->distance_m;
+  printf("%s, step %.3f m (%.1f wheel diameters): %s after %.1f s, %.3f m (%s)\n", family,
+         diameters * d, diameters, sim_outcome_name(out), m->sim_time_s, m->distance_m, m->reason);
+  sim_run_free(run);
+  sim_scenario_free(sc);
+  sim_rover_free(rv);
+  return out;
+}
+
+int main(void) {
+  double d1, d25;
+  ENSURE(climb("rocker_bogie", 1.0, &d1) == SIM_COMPLETED);
+  ENSURE(climb("rocker_bogie", 2.5, &d25) == SIM_STUCK);
+  /* the step is 1 m ahead of the rover's reference: stuck means it stopped at the step */
+  ENSURE(d25 < 1.0);
+  return ENSURE_DONE();
+}
