@@ -131,7 +131,8 @@ static void check_exomars(void) {
 
 int main(void) {
   check_total("exomars");
-  if (getenv("TU_ALL")) { check_total("rocker_bogie"); check_total("four_wheel"); }
+  check_total("rocker_bogie");
+  check_total("four_wheel");
   check_exomars();
   return ENSURE_DONE();
 }
