@@ -184,8 +184,12 @@ static int cmd_sim(int argc, char **argv) {
     char list[256] = {0};
     for (int i = 0; k_families[i]; i++)
       snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", i ? ", " : "", k_families[i]);
-    fprintf(stderr, "roverlab sim: %s \"%s\": unknown rover family: expected one of %s (files in %s/rovers) or a path to a rover file\n",
-            rover ? "--rover" : sc->file, rname, list, assets);
+    if (rover)
+      fprintf(stderr, "roverlab sim: --rover \"%s\": unknown rover family: expected one of %s (files in %s/rovers) or a path to a rover file\n",
+              rname, list, assets);
+    else
+      fprintf(stderr, "roverlab sim: %s: $.rover: value \"%s\": unknown rover family: expected one of %s (files in %s/rovers) or a path to a rover file\n",
+              sc->file, rname, list, assets);
     sim_scenario_free(sc);
     return EXIT_BAD_INPUT;
   }

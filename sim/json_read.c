@@ -136,14 +136,19 @@ int sim_json_check_keys(SimJsonCtx *c, const cJSON *obj, const char *path,
     for (const char *const *a = allowed; *a; a++)
       if (it->string && strcmp(it->string, *a) == 0) ok = 1;
     if (!ok) {
+      /* a key may hold any character: keep the message on one printable line */
+      char key[96];
+      size_t n = 0;
+      for (const char *q = it->string ? it->string : "?"; *q && n < sizeof key - 1; q++)
+        key[n++] = (*q >= 32 && *q < 127) ? *q : '?';
+      key[n] = 0;
       char list[512] = {0};
       size_t k = 0;
       for (const char *const *a = allowed; *a && k < sizeof list - 80; a++)
         k += (size_t)snprintf(list + k, sizeof list - k, "%s%s", a == allowed ? "" : ", ", *a);
       char p[256];
-      return sim_json_fail(c, sim_json_path_key(p, sizeof p, path, it->string ? it->string : "?"),
-                           "unknown key \"%s\": expected one of %s", it->string ? it->string : "?",
-                           list);
+      return sim_json_fail(c, sim_json_path_key(p, sizeof p, path, key),
+                           "unknown key \"%s\": expected one of %s", key, list);
     }
   }
   return 0;

@@ -527,6 +527,18 @@ static int load_rover(SimJsonCtx *c, const cJSON *root, const SimOverride *ovr, 
   if (fabs(r->mass_kg - m_guess) > 1e-6 * r->mass_kg)
     return sim_json_fail(c, "$", "the mass model does not converge (total_mass %g vs %g kg after 50 passes): expected part masses that grow slower than the total", r->mass_kg, m_guess);
   if (check_connected(c, r)) return -1;
+  /* magnitudes a rigid-body solver can carry: finite, and within a planetary rover's range */
+  if (!(r->mass_kg < 1e6))
+    return sim_json_fail(c, "$.bodies", "total mass %g kg: expected less than 1e6 kg", r->mass_kg);
+  for (int b = 0; b < r->nbody; b++) {
+    const SimBody *bd = &r->body[b];
+    for (int k = 0; k < 3; k++)
+      if (!(fabs(bd->ref[k]) < 1e3) || !(fabs(bd->shape.size[k]) < 1e3) || !isfinite(bd->inertia[k])) {
+        char p[64];
+        snprintf(p, sizeof p, "$.bodies[%d]", b);
+        return sim_json_fail(c, p, "body \"%s\": position or size beyond 1000 m: expected a rover-sized body", bd->name);
+      }
+  }
   return 0;
 }
 

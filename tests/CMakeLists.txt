@@ -29,3 +29,7 @@ endif()
 
 roverlab_test(test_step sim/test_step.c)
 add_test(NAME sim_step_climbing COMMAND test_step)
+
+# the executable on bad input, and a program built against the installed library
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli/cli.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/install/install.cmake)

@@ -2,97 +2,101 @@
 # JSON path, the value and what was expected; no outputs written. Included from
 # tests/CMakeLists.txt. The fixtures in tests/cli/bad/ are copies of assets/rovers/exomars.json
 # and assets/scenarios/flat_hard.json with one thing broken each.
-set(CLI_EXPECT bash ${CMAKE_SOURCE_DIR}/tests/cli/expect_error.sh $<TARGET_FILE:roverlab>)
-set(CLI_BAD ${CMAKE_SOURCE_DIR}/tests/cli/bad)
-set(CLI_ASSETS --assets ${CMAKE_SOURCE_DIR}/assets)
-set(CLI_OUT ${CMAKE_BINARY_DIR}/cli_out)
+set(ROVERLAB_CLI_EXPECT bash ${CMAKE_SOURCE_DIR}/tests/cli/expect_error.sh $<TARGET_FILE:roverlab>)
+set(ROVERLAB_CLI_BAD ${CMAKE_SOURCE_DIR}/tests/cli/bad)
+set(ROVERLAB_CLI_ASSETS --assets ${CMAKE_SOURCE_DIR}/assets)
+set(ROVERLAB_CLI_OUT ${CMAKE_BINARY_DIR}/cli_out)
 
 # ---- JSON syntax and structure ---------------------------------------------------------------
 # a missing comma at the end of line 5: cJSON stops at the next token, line 6 column 3
-add_test(NAME cli_malformed_json COMMAND ${CLI_EXPECT} 2
+add_test(NAME cli_malformed_json COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "scenario_malformed.json: $:" "malformed JSON" "line 6, column 3" "expected valid JSON"
-  -- sim ${CLI_BAD}/scenario_malformed.json ${CLI_ASSETS} --out ${CLI_OUT}/malformed_json)
-add_test(NAME cli_unknown_key COMMAND ${CLI_EXPECT} 2
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_malformed.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/malformed_json)
+add_test(NAME cli_unknown_key COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "rover_unknown_key.json: $.bodies[1].shape.colide:" "unknown key \"colide\"" "expected one of"
-  -- sim flat_hard --rover ${CLI_BAD}/rover_unknown_key.json ${CLI_ASSETS} --out ${CLI_OUT}/unknown_key)
-add_test(NAME cli_wrong_type COMMAND ${CLI_EXPECT} 2
+  -- sim flat_hard --rover ${ROVERLAB_CLI_BAD}/rover_unknown_key.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/unknown_key)
+add_test(NAME cli_wrong_type COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "rover_wrong_type.json: $.joints[0].passive:" "\"yes\"" "expected true or false"
-  -- sim flat_hard --rover ${CLI_BAD}/rover_wrong_type.json ${CLI_ASSETS} --out ${CLI_OUT}/wrong_type)
-add_test(NAME cli_missing_field COMMAND ${CLI_EXPECT} 2
+  -- sim flat_hard --rover ${ROVERLAB_CLI_BAD}/rover_wrong_type.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/wrong_type)
+# a key holding a newline (an escaped \n, valid JSON): the message must stay on one line
+add_test(NAME cli_newline_in_key COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "scenario_newline_key.json: $." "unknown key" "expected one of"
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_newline_key.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/newline_in_key)
+add_test(NAME cli_missing_field COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "scenario_missing_duration.json: $.duration_s:" "missing required field" "expected a positive number"
-  -- sim ${CLI_BAD}/scenario_missing_duration.json ${CLI_ASSETS} --out ${CLI_OUT}/missing_field)
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_missing_duration.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/missing_field)
 
 # ---- values out of range ---------------------------------------------------------------------
-add_test(NAME cli_zero_length COMMAND ${CLI_EXPECT} 2
+add_test(NAME cli_zero_length COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "rover_zero_length.json: $.bodies[3].parts[0].length:" "value 0" "expected a positive number in m"
-  -- sim flat_hard --rover ${CLI_BAD}/rover_zero_length.json ${CLI_ASSETS} --out ${CLI_OUT}/zero_length)
-add_test(NAME cli_negative_mass COMMAND ${CLI_EXPECT} 2
+  -- sim flat_hard --rover ${ROVERLAB_CLI_BAD}/rover_zero_length.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/zero_length)
+add_test(NAME cli_negative_mass COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "rover_negative_mass.json: $.bodies[0].parts[2].mass:" "value -0.6" "expected a positive number in kg"
-  -- sim flat_hard --rover ${CLI_BAD}/rover_negative_mass.json ${CLI_ASSETS} --out ${CLI_OUT}/negative_mass)
+  -- sim flat_hard --rover ${ROVERLAB_CLI_BAD}/rover_negative_mass.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/negative_mass)
 # JSON has no NaN or infinity: 1e999 parses as inf, and an expression can give NaN
-add_test(NAME cli_infinite_number COMMAND ${CLI_EXPECT} 2
+add_test(NAME cli_infinite_number COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "scenario_inf_number.json: $.duration_s:" "inf" "expected a positive number"
-  -- sim ${CLI_BAD}/scenario_inf_number.json ${CLI_ASSETS} --out ${CLI_OUT}/infinite_number)
-add_test(NAME cli_nan_expression COMMAND ${CLI_EXPECT} 2
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_inf_number.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/infinite_number)
+add_test(NAME cli_nan_expression COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "scenario_nan_expr.json: $.ground.friction:" "\"0/0\"" "nan" "expected a finite number"
-  -- sim ${CLI_BAD}/scenario_nan_expr.json ${CLI_ASSETS} --out ${CLI_OUT}/nan_expression)
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_nan_expr.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/nan_expression)
 # finite inputs whose mass model overflows (wheel_density 1e308): the total mass is inf
-add_test(NAME cli_mass_overflow COMMAND ${CLI_EXPECT} 2
+add_test(NAME cli_mass_overflow COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "rover_mass_overflow.json" "expected"
-  -- sim flat_hard --rover ${CLI_BAD}/rover_mass_overflow.json ${CLI_ASSETS} --out ${CLI_OUT}/mass_overflow)
-add_test(NAME cli_inverted_limits COMMAND ${CLI_EXPECT} 2
+  -- sim flat_hard --rover ${ROVERLAB_CLI_BAD}/rover_mass_overflow.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/mass_overflow)
+add_test(NAME cli_inverted_limits COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "rover_inverted_limits.json: $.joints[2].limits_deg:" "[20, -20]" "expected lower < upper"
-  -- sim flat_hard --rover ${CLI_BAD}/rover_inverted_limits.json ${CLI_ASSETS} --out ${CLI_OUT}/inverted_limits)
+  -- sim flat_hard --rover ${ROVERLAB_CLI_BAD}/rover_inverted_limits.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/inverted_limits)
 
 # ---- files -----------------------------------------------------------------------------------
-add_test(NAME cli_missing_file COMMAND ${CLI_EXPECT} 2
+add_test(NAME cli_missing_file COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "no_such_rover.json: $:" "cannot open the file" "expected a readable JSON file"
-  -- sim flat_hard --rover ${CLI_BAD}/no_such_rover.json ${CLI_ASSETS} --out ${CLI_OUT}/missing_file)
+  -- sim flat_hard --rover ${ROVERLAB_CLI_BAD}/no_such_rover.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/missing_file)
 # unreadable: a directory given as the scenario file fails for root too (chmod does not)
-add_test(NAME cli_unreadable_file COMMAND ${CLI_EXPECT} 2
-  "${CLI_BAD}: $:" "expected a readable JSON file"
-  -- sim ${CLI_BAD} ${CLI_ASSETS} --out ${CLI_OUT}/unreadable_file)
+add_test(NAME cli_unreadable_file COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "${ROVERLAB_CLI_BAD}: $:" "expected a readable JSON file"
+  -- sim ${ROVERLAB_CLI_BAD} ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/unreadable_file)
 # unreadable by permissions: a chmod 000 copy; skipped when running as root (root reads it)
 add_test(NAME cli_unreadable_file_chmod COMMAND sh -c
   "if [ \"$(id -u)\" = 0 ]; then echo 'skipped: running as root, chmod 000 does not stop root from reading'; exit 77; fi
    mkdir -p \"$2\" && rm -f \"$2/rover.json\" && cp \"$1\" \"$2/rover.json\" && chmod 000 \"$2/rover.json\" || exit 1
    shift 2; exec \"$@\""
-  sh ${CMAKE_SOURCE_DIR}/assets/rovers/exomars.json ${CLI_OUT}/unreadable_file_chmod
-  ${CLI_EXPECT} 2 "unreadable_file_chmod/rover.json: $:" "cannot open the file" "expected a readable JSON file"
-  -- sim flat_hard --rover ${CLI_OUT}/unreadable_file_chmod/rover.json ${CLI_ASSETS}
-     --out ${CLI_OUT}/unreadable_file_chmod/out)
+  sh ${CMAKE_SOURCE_DIR}/assets/rovers/exomars.json ${ROVERLAB_CLI_OUT}/unreadable_file_chmod
+  ${ROVERLAB_CLI_EXPECT} 2 "unreadable_file_chmod/rover.json: $:" "cannot open the file" "expected a readable JSON file"
+  -- sim flat_hard --rover ${ROVERLAB_CLI_OUT}/unreadable_file_chmod/rover.json ${ROVERLAB_CLI_ASSETS}
+     --out ${ROVERLAB_CLI_OUT}/unreadable_file_chmod/out)
 set_tests_properties(cli_unreadable_file_chmod PROPERTIES SKIP_RETURN_CODE 77)
 
 # ---- names -----------------------------------------------------------------------------------
-add_test(NAME cli_unknown_rover_scenario COMMAND ${CLI_EXPECT} 2
+add_test(NAME cli_unknown_rover_scenario COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "scenario_unknown_rover.json: $.rover:" "\"curiosity\"" "unknown rover family" "expected one of"
-  -- sim ${CLI_BAD}/scenario_unknown_rover.json ${CLI_ASSETS} --out ${CLI_OUT}/unknown_rover_scenario)
-add_test(NAME cli_unknown_rover_flag COMMAND ${CLI_EXPECT} 2
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_unknown_rover.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/unknown_rover_scenario)
+add_test(NAME cli_unknown_rover_flag COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "--rover \"curiosity\"" "unknown rover family" "expected one of"
-  -- sim flat_hard --rover curiosity ${CLI_ASSETS} --out ${CLI_OUT}/unknown_rover_flag)
-add_test(NAME cli_set_unknown_parameter COMMAND ${CLI_EXPECT} 2
+  -- sim flat_hard --rover curiosity ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/unknown_rover_flag)
+add_test(NAME cli_set_unknown_parameter COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "--set wheel_radiuz=0.1:" "unknown parameter \"wheel_radiuz\"" "exomars.json" "expected one of"
-  -- sim flat_hard --set wheel_radiuz=0.1 ${CLI_ASSETS} --out ${CLI_OUT}/set_unknown_parameter)
-add_test(NAME cli_set_malformed COMMAND ${CLI_EXPECT} 2
+  -- sim flat_hard --set wheel_radiuz=0.1 ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/set_unknown_parameter)
+add_test(NAME cli_set_malformed COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "--set \"wheel_radius\"" "expected name=value"
-  -- sim flat_hard --set wheel_radius ${CLI_ASSETS} --out ${CLI_OUT}/set_malformed)
-add_test(NAME cli_set_bad_value COMMAND ${CLI_EXPECT} 2
+  -- sim flat_hard --set wheel_radius ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/set_malformed)
+add_test(NAME cli_set_bad_value COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "--set wheel_radius:" "\"0.1x\"" "expected a finite number"
-  -- sim flat_hard --set wheel_radius=0.1x ${CLI_ASSETS} --out ${CLI_OUT}/set_bad_value)
-add_test(NAME cli_cyclic_expression COMMAND ${CLI_EXPECT} 2
+  -- sim flat_hard --set wheel_radius=0.1x ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/set_bad_value)
+add_test(NAME cli_cyclic_expression COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "scenario_cyclic.json: $.derived.mu_a:" "\"mu_a\"" "cyclic"
-  -- sim ${CLI_BAD}/scenario_cyclic.json ${CLI_ASSETS} --out ${CLI_OUT}/cyclic_expression)
-add_test(NAME cli_unknown_name COMMAND ${CLI_EXPECT} 2
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_cyclic.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/cyclic_expression)
+add_test(NAME cli_unknown_name COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "scenario_unknown_name.json: $.ground.friction:" "\"muu\"" "unknown name 'muu'"
-  -- sim ${CLI_BAD}/scenario_unknown_name.json ${CLI_ASSETS} --out ${CLI_OUT}/unknown_name)
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_unknown_name.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/unknown_name)
 
 # ---- a good run: exit 0, telemetry.csv and metrics.json written ------------------------------
-add_test(NAME cli_run_ok COMMAND ${CLI_EXPECT} 0
+add_test(NAME cli_run_ok COMMAND ${ROVERLAB_CLI_EXPECT} 0
   "exomars on flat_hard:" "telemetry.csv" "metrics.json"
-  -- sim flat_hard --duration 3 ${CLI_ASSETS} --out ${CLI_OUT}/run_ok)
+  -- sim flat_hard --duration 3 ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/run_ok)
 
 set_tests_properties(
-  cli_malformed_json cli_unknown_key cli_wrong_type cli_missing_field cli_zero_length
+  cli_malformed_json cli_unknown_key cli_wrong_type cli_newline_in_key cli_missing_field cli_zero_length
   cli_negative_mass cli_infinite_number cli_nan_expression cli_mass_overflow cli_inverted_limits
   cli_missing_file cli_unreadable_file cli_unreadable_file_chmod cli_unknown_rover_scenario
   cli_unknown_rover_flag cli_set_unknown_parameter cli_set_malformed cli_set_bad_value

@@ -28,7 +28,7 @@ command -v "$cc" >/dev/null || { echo "$0: $cc not found: libFuzzer needs clang"
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/roverlab-fuzz.XXXXXX") || exit 2
 keep=0
-cleanup() { if [ $keep = 0 ]; then rm -rf -- "$tmp"; else echo "kept $tmp"; fi; }
+cleanup() { if [ "$keep" = 0 ]; then rm -rf -- "$tmp"; else echo "kept $tmp"; fi; }
 trap cleanup EXIT
 
 echo "building $tmp/fuzz_loaders with $cc"
@@ -61,7 +61,7 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 "$tmp/fuzz_loaders" "$tmp/corpus" \
   -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
   -print_final_stats=1 -artifact_prefix="$artifacts/" ${FUZZ_EXTRA_ARGS:-} \
-  2>&1 | tee "$tmp/fuzz.log" | grep -a -v -E '^#[0-9]+.*(NEW|REDUCE|pulse)'
+  2>&1 | tee "$tmp/fuzz.log" | grep -a -v -E '^#[0-9]+.*(NEW|REDUCE|pulse)|^"|^###### '
 rc=${PIPESTATUS[0]}
 
 if [ "$rc" -ne 0 ]; then

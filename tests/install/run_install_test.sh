@@ -1,0 +1,104 @@
+#!/usr/bin/env bash
+# run_install_test.sh SRC_DIR BUILD_DIR - installs BUILD_DIR into a temporary prefix and builds
+# tests/install/consumer.c against it the way a user would: `#include <roverlab/sim.h>` and
+# the flags from the installed pkg-config file, nothing from the source or build tree. Then
+# runs it on the installed assets (flat_hard with the exomars rover, 3 s) and checks what it
+# prints. Exits 0 on success, 1 with a diagnosis on failure, 2 on bad usage.
+# Environment: CC (default cc), KEEP_TMP=1 keeps the temporary prefix.
+set -u
+
+if [ $# -ne 2 ]; then
+  echo "usage: $0 SRC_DIR BUILD_DIR" >&2
+  exit 2
+fi
+src=$(cd "$1" && pwd) || exit 2
+build=$(cd "$2" && pwd) || exit 2
+cc=${CC:-cc}
+
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/roverlab-install.XXXXXX") || exit 2
+cleanup() { if [ "${KEEP_TMP:-0}" = 1 ]; then echo "kept $tmp"; else rm -rf -- "$tmp"; fi; }
+trap cleanup EXIT
+prefix=$tmp/prefix
+norm() { realpath -m -- "$1"; }
+
+fail() {
+  echo "FAIL: $*"
+  exit 1
+}
+
+# 1. install
+if ! cmake --install "$build" --prefix "$prefix" >"$tmp/install.log" 2>&1; then
+  cat "$tmp/install.log"
+  fail "cmake --install $build --prefix $prefix failed"
+fi
+
+# 2. the pkg-config file: GNUInstallDirs puts it under lib, lib64 or lib/<multiarch>
+pcfile=$(find "$prefix" -path '*/pkgconfig/roverlab.pc' | head -n 1)
+[ -n "$pcfile" ] || { cat "$tmp/install.log"; fail "no roverlab.pc installed under $prefix"; }
+pcdir=$(dirname "$pcfile")
+libdir=$(norm "$(dirname "$pcdir")") # the library sits beside pkgconfig/
+[ -e "$libdir/libroverlab.so" ] || fail "no libroverlab.so in $libdir (beside $pcdir)"
+[ -f "$prefix/include/roverlab/sim.h" ] || fail "no $prefix/include/roverlab/sim.h installed"
+assets=$prefix/share/roverlab/assets
+for f in scenarios/flat_hard.json rovers/exomars.json; do
+  [ -f "$assets/$f" ] || fail "no $assets/$f installed"
+done
+echo "installed: $pcfile, $libdir/libroverlab.so, $prefix/include/roverlab/sim.h, $assets"
+
+pc() { PKG_CONFIG_PATH=$pcdir pkg-config "$@" roverlab; }
+if ! flags=$(pc --cflags --libs 2>"$tmp/pc.err"); then
+  cat "$tmp/pc.err"
+  echo "--- $pcfile ---"; cat "$pcfile"
+  fail "pkg-config --cflags --libs roverlab failed"
+fi
+echo "pkg-config --cflags --libs roverlab: $flags"
+
+# the installed file must describe this prefix, not the one the build was configured with
+problems=()
+nprefix=$(norm "$prefix")
+for var in prefix libdir includedir; do
+  val=$(pc --variable=$var)
+  case $(norm "$val") in
+    "$nprefix" | "$nprefix"/*) ;;
+    *) problems+=("roverlab.pc: $var=$val lies outside the install prefix $prefix") ;;
+  esac
+done
+want_libdir=$(pc --variable=libdir)
+[ "$(norm "$want_libdir")" = "$libdir" ] || problems+=("roverlab.pc: libdir=$want_libdir but the library is in $libdir")
+inc=$(pc --variable=includedir)
+[ -f "$inc/roverlab/sim.h" ] || problems+=("roverlab.pc: includedir=$inc has no roverlab/sim.h (for #include <roverlab/sim.h>)")
+
+# 3. compile the consumer with exactly those flags
+# shellcheck disable=SC2086
+if ! "$cc" -std=c11 -Wall -Wextra -o "$tmp/consumer" "$src/tests/install/consumer.c" $flags \
+    >"$tmp/cc.log" 2>&1; then
+  echo "--- $cc -std=c11 -Wall -Wextra -o consumer consumer.c $flags ---"
+  cat "$tmp/cc.log"
+  echo "--- $pcfile ---"; cat "$pcfile"
+  for p in "${problems[@]+"${problems[@]}"}"; do echo "  - $p"; done
+  fail "consumer.c does not compile or link with the installed pkg-config flags"
+fi
+for p in "${problems[@]+"${problems[@]}"}"; do echo "warning: $p"; done
+
+# 4. run it against the installed library and assets
+export LD_LIBRARY_PATH=$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
+resolved=$(ldd "$tmp/consumer" 2>/dev/null | awk '/libroverlab\.so/ {print $3}')
+case $resolved in
+  "$libdir"/* | "$(dirname "$pcdir")"/*) ;;
+  *) fail "the consumer loads libroverlab from \"$resolved\", expected $libdir" ;;
+esac
+"$tmp/consumer" "$assets/scenarios/flat_hard.json" "$assets/rovers/exomars.json" \
+  >"$tmp/run.out" 2>"$tmp/run.err"
+rc=$?
+cat "$tmp/run.out"
+if [ $rc -ne 0 ] || [ -s "$tmp/run.err" ]; then
+  cat "$tmp/run.err"
+  fail "the consumer exited with $rc (stderr above)"
+fi
+grep -q '^outcome completed ' "$tmp/run.out" || fail "expected \"outcome completed\" in the output"
+mass=$(awk '/^mass / {print $2}' "$tmp/run.out")
+awk -v m="$mass" 'BEGIN { exit !(m + 0 > 1 && m + 0 < 10000) }' ||
+  fail "expected a rover mass between 1 and 10000 kg, got \"$mass\""
+grep -q '^rover exomars, 6 wheels' "$tmp/run.out" || fail "expected \"rover exomars, 6 wheels\""
+echo "ok: installed roverlab builds and runs a consumer (mass $mass kg)"
+exit 0
