@@ -76,6 +76,8 @@ typedef struct SimJoint {
   double act_speed_rad_s; /* no-load speed (speed) or slew-rate limit (position) */
   double act_target_rad;  /* position target */
   double act_gain;        /* position loop gain [1/s] */
+  double act_kp;          /* speed loop proportional gain [N m s/rad] */
+  double act_ki;          /* speed loop integral gain [N m/rad] */
 } SimJoint;
 
 typedef struct SimWheel {

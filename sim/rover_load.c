@@ -230,7 +230,7 @@ static const char *const k_joint_keys[] = {"name", "type", "parent", "child", "a
 static const char *const k_stop_keys[] = {"stiffness", "damping", NULL};
 static const char *const k_spring_keys[] = {"stiffness", "rest_deg", NULL};
 static const char *const k_act_keys[] = {"type", "stall_torque", "no_load_speed", "torque",
-                                         "target_deg", "gain", "max_speed", NULL};
+                                         "target_deg", "gain", "max_speed", "kp", "ki", NULL};
 
 static int read_joint(SimJsonCtx *c, SimRover *r, const cJSON *o, const char *path) {
   const SimParams *p = r->params;
@@ -303,7 +303,9 @@ static int read_joint(SimJsonCtx *c, SimRover *r, const cJSON *o, const char *pa
     if (strcmp(at, "speed") == 0) {
       j->act = SIM_ACT_SPEED;
       if (sim_json_value(c, p, act, "stall_torque", pp, 1, 0, SIM_POSITIVE, "N m", &j->act_torque_Nm) ||
-          sim_json_value(c, p, act, "no_load_speed", pp, 1, 0, SIM_POSITIVE, "rad/s", &j->act_speed_rad_s))
+          sim_json_value(c, p, act, "no_load_speed", pp, 1, 0, SIM_POSITIVE, "rad/s", &j->act_speed_rad_s) ||
+          sim_json_value(c, p, act, "kp", pp, 0, 4.0, SIM_POSITIVE, "N m s/rad", &j->act_kp) ||
+          sim_json_value(c, p, act, "ki", pp, 0, 20.0, SIM_NONNEG, "N m/rad", &j->act_ki))
         return -1;
     } else if (strcmp(at, "position") == 0) {
       double tdeg;

@@ -430,18 +430,23 @@ static void apply_controls(SimRun *run) {
   for (int w = 0; w < rv->nwheel; w++) {
     const SimJoint *j = &rv->joint[rv->wheel[w].joint];
     dJointID id = run->joint[rv->wheel[w].joint];
-    /* speed control by ODE's implicit hinge motor: it applies the torque that reaches the
-     * commanded speed within the step, bounded by what the motor has at its present speed
-     * (linear torque-speed curve from the stall torque to zero at the no-load speed when
-     * motoring, the stall torque when braking). Implicit, so a wheel that loses grip does
-     * not overshoot; the torque applied is read back from the joint after the step. */
+    /* a PI speed loop on the wheel's rate relative to its carrier, bounded by the motor's
+     * torque-speed curve: linear from the stall torque to zero at the no-load speed when
+     * motoring, the stall torque when braking. The integral stops growing while the
+     * torque is saturated (anti-windup). The torque is applied to the wheel and, reversed,
+     * to its carrier; it is exactly the torque the power metric integrates. */
     double w_cmd = v_cmd / rv->wheel[w].radius_m;
     if (w_cmd > j->act_speed_rad_s) w_cmd = j->act_speed_rad_s;
     double omega = dJointGetHingeAngleRate(id);
+    double e = w_cmd - omega;
+    double tau = j->act_kp * e + run->w_integral[w] + j->act_ki * e * run->sc->dt_s;
     double lim = j->act_torque_Nm;
-    if ((w_cmd - omega) * omega > 0) lim *= fmax(0.0, 1.0 - fabs(omega) / j->act_speed_rad_s);
-    dJointSetHingeParam(id, dParamVel, w_cmd);
-    dJointSetHingeParam(id, dParamFMax, lim);
+    if (tau * omega > 0) lim *= fmax(0.0, 1.0 - fabs(omega) / j->act_speed_rad_s);
+    if (tau > lim) tau = lim;
+    else if (tau < -lim) tau = -lim;
+    else run->w_integral[w] += j->act_ki * e * run->sc->dt_s;
+    run->w_cmd_torque[w] = tau;
+    dJointAddHingeTorque(id, tau);
   }
   for (int i = 0; i < rv->njoint; i++) {
     const SimJoint *j = &rv->joint[i];
@@ -506,11 +511,8 @@ static void read_wheels(SimRun *run) {
     int ji = rv->wheel[w].joint, bi = rv->wheel[w].body;
     double ax[3];
     hinge_axis(run, ji, ax);
-    /* the motor's torque on the wheel about its axis, from the joint's feedback: the hinge's
-     * other constraint rows act through the axis (the wheel's CoM is on it) or normal to it */
-    const dJointFeedback *fb = &run->joint_fb[ji];
-    double t1[3] = {fb->t1[0], fb->t1[1], fb->t1[2]};
-    run->w_torque[w] = dot3(t1, ax);
+    /* the torque the motor applied on the wheel this step (and its reaction on the carrier) */
+    run->w_torque[w] = run->w_cmd_torque[w];
     run->w_omega[w] = dJointGetHingeAngleRate(run->joint[ji]);
     run->w_fz[w] = 0;
     run->w_fx[w] = 0;

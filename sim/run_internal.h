@@ -45,6 +45,8 @@ typedef struct SimRun {
   double w_fz[SIM_MAX_WHEELS];     /* ground normal force [N] */
   double w_fx[SIM_MAX_WHEELS];     /* ground tangential force along the wheel heading [N] */
   double w_slip[SIM_MAX_WHEELS];
+  double w_integral[SIM_MAX_WHEELS];   /* speed loop integral term [N m] */
+  double w_cmd_torque[SIM_MAX_WHEELS]; /* torque the controller applies this step [N m] */
   int w_contact[SIM_MAX_WHEELS];
 
   /* stability of the last step */

@@ -57,11 +57,15 @@ if [ "${FUZZ_MATHEVAL_LEAKS:-0}" != 1 ]; then
   echo "(leaks inside libmatheval are suppressed; FUZZ_MATHEVAL_LEAKS=1 reports them)"
 fi
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# the target's stdout goes to a file: libmatheval's flex lexer echoes characters it does not
+# know (e.g. '#' in an expression) to stdout
 # shellcheck disable=SC2086
 "$tmp/fuzz_loaders" "$tmp/corpus" \
   -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
   -print_final_stats=1 -artifact_prefix="$artifacts/" ${FUZZ_EXTRA_ARGS:-} \
-  2>&1 | tee "$tmp/fuzz.log" | grep -a -v -E '^#[0-9]+.*(NEW|REDUCE|pulse)|^"|^###### '
+  2>&1 >"$tmp/target-stdout.log" | tee "$tmp/fuzz.log" |
+  sed -e '/^###### Recommended dictionary/,/^###### End of recommended dictionary/d' |
+  grep -a -v -E '^#[0-9]+.*(NEW|REDUCE|pulse)'
 rc=${PIPESTATUS[0]}
 
 if [ "$rc" -ne 0 ]; then
