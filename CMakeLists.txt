@@ -38,15 +38,19 @@ endif()
 # the data folder the executable finds its default assets in (overridable by ROVERLAB_ASSETS)
 set(ROVERLAB_ASSETS_BUILD "${CMAKE_SOURCE_DIR}/assets")
 set(ROVERLAB_ASSETS_INSTALL "${CMAKE_INSTALL_FULL_DATADIR}/roverlab/assets")
+# the folders the soil-contact plugins are found in (ROVERLAB_PLUGIN_PATH is searched first)
+set(ROVERLAB_PLUGINS_BUILD "${CMAKE_BINARY_DIR}/plugins")
+set(ROVERLAB_PLUGINS_INSTALL "${CMAKE_INSTALL_FULL_LIBDIR}/roverlab/plugins")
 
 add_subdirectory(terra)
 add_subdirectory(sim)
+add_subdirectory(plugins)
 
 # one library holding every module, for users' own programs
 add_library(roverlab_shared SHARED $<TARGET_OBJECTS:roverlab_terra> $<TARGET_OBJECTS:roverlab_sim>)
 set_target_properties(roverlab_shared PROPERTIES OUTPUT_NAME roverlab
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-target_link_libraries(roverlab_shared PRIVATE PkgConfig::ODE PkgConfig::CJSON ${MATHEVAL_LIB} ${M_LIB})
+target_link_libraries(roverlab_shared PRIVATE PkgConfig::ODE PkgConfig::CJSON ${MATHEVAL_LIB} ${M_LIB} ${CMAKE_DL_LIBS})
 
 add_subdirectory(cli)
 if(ROVERLAB_TESTS)
@@ -60,7 +64,7 @@ endif()
 # install: library, public headers, pkg-config file, default assets
 install(TARGETS roverlab_shared LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS roverlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES terra/terra.h sim/sim.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/roverlab)
+install(FILES terra/terra.h terra/soil_plugin.h sim/sim.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/roverlab)
 install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/roverlab/assets)
 file(RELATIVE_PATH ROVERLAB_PC_REL_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
 configure_file(cmake/roverlab.pc.in ${CMAKE_BINARY_DIR}/roverlab.pc @ONLY)

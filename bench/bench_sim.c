@@ -38,7 +38,7 @@ static void speed(const char *family, const char *scen, double duration) {
   sc->duration_s = duration;
   char err[512];
   FILE *f = fopen("/dev/null", "w");
-  SimRunOptions opt = {f, 0};
+  SimRunOptions opt = {f, 0, NULL};
   /* best of 3 */
   double best_wall = 1e30, best_ode = 0;
   long steps = 0;

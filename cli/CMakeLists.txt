@@ -1,8 +1,10 @@
-add_executable(roverlab main.c)
+add_executable(roverlab main.c common.c cmd_sim.c cmd_wheel.c cmd_plugins.c)
 target_link_libraries(roverlab PRIVATE roverlab_static)
 target_compile_options(roverlab PRIVATE ${ROVERLAB_WARNINGS})
 target_compile_definitions(roverlab PRIVATE
   ROVERLAB_ASSETS_BUILD="${ROVERLAB_ASSETS_BUILD}"
   ROVERLAB_ASSETS_INSTALL="${ROVERLAB_ASSETS_INSTALL}"
+  ROVERLAB_PLUGINS_BUILD="${ROVERLAB_PLUGINS_BUILD}"
+  ROVERLAB_PLUGINS_INSTALL="${ROVERLAB_PLUGINS_INSTALL}"
   ROVERLAB_VERSION="${PROJECT_VERSION}")
 set_target_properties(roverlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

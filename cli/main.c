@@ -1,262 +1,21 @@
-/* main.c - the roverlab executable: parses commands and flags, calls the library, prints
- * errors and sets exit codes (0 success, 1 failed run, 2 bad usage or bad input). */
-#include <errno.h>
-#include <math.h>
+/* main.c - the roverlab executable: dispatches commands; each command parses its flags,
+ * calls the library, prints errors and sets exit codes (0 success, 1 failed run, 2 bad usage
+ * or bad input). */
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
-#include "sim.h"
-
-#define EXIT_BAD_INPUT 2
-#define MAX_SETS 64
-
-static const char *const k_families[] = {"exomars", "rocker_bogie", "four_wheel", NULL};
+#include "common.h"
 
 static void usage_main(FILE *f) {
   fputs("usage: roverlab COMMAND [options]\n\n"
         "commands:\n"
         "  sim [SCENARIO]   one headless run: telemetry.csv and metrics.json\n"
+        "  wheel --soil S   the single-wheel test bed: drawbar pull and torque against slip\n"
+        "  plugins          the soil-contact models found, with their parameters\n"
         "  help COMMAND     the options of a command\n\n"
         "SCENARIO and --rover take a name from the assets folder or a path to a JSON file.\n"
         "exit codes: 0 success, 1 failed run, 2 bad usage or bad input.\n",
         f);
-}
-
-static void usage_sim(FILE *f) {
-  fputs("usage: roverlab sim [SCENARIO] [options]\n\n"
-        "Runs one scenario headless (default: flat_hard) and writes DIR/telemetry.csv and\n"
-        "DIR/metrics.json.\n\n"
-        "options:\n"
-        "  --rover F          rover family (exomars, rocker_bogie, four_wheel) or rover file\n"
-        "  --set name=value   override a design parameter of the rover, or a parameter of the\n"
-        "                     scenario (e.g. step_height, slope_deg); repeatable\n"
-        "  --duration s       simulated time [s]\n"
-        "  --speed m/s        commanded speed [m/s]\n"
-        "  --dt s             time step [s]\n"
-        "  --telemetry-hz N   telemetry rows per simulated second\n"
-        "  --out DIR          output folder (default: runs/SCENARIO)\n"
-        "  --assets DIR       assets folder (default: $ROVERLAB_ASSETS or the built-in one)\n"
-        "  --quiet            print only errors\n",
-        f);
-}
-
-/* the assets folder: flag, environment, then the build tree's or the installed one */
-static const char *assets_dir(const char *flag) {
-  if (flag) return flag;
-  const char *env = getenv("ROVERLAB_ASSETS");
-  if (env && *env) return env;
-  struct stat st;
-  if (stat(ROVERLAB_ASSETS_BUILD, &st) == 0) return ROVERLAB_ASSETS_BUILD;
-  return ROVERLAB_ASSETS_INSTALL;
-}
-
-static int is_path(const char *s) {
-  size_t n = strlen(s);
-  return strchr(s, '/') || (n > 5 && strcmp(s + n - 5, ".json") == 0);
-}
-
-/* a name in assets/<kind>/ or a path; returns 0, or prints the error and returns -1 */
-static int resolve(const char *assets, const char *kind, const char *name, char *out,
-                   size_t size) {
-  if (is_path(name)) {
-    snprintf(out, size, "%s", name);
-    return 0;
-  }
-  snprintf(out, size, "%s/%s/%s.json", assets, kind, name);
-  if (access(out, R_OK) == 0) return 0;
-  return -1;
-}
-
-static int mkdir_p(const char *dir) {
-  char buf[1024];
-  snprintf(buf, sizeof buf, "%s", dir);
-  for (char *p = buf + 1; *p; p++) {
-    if (*p != '/') continue;
-    *p = 0;
-    if (mkdir(buf, 0777) && errno != EEXIST) return -1;
-    *p = '/';
-  }
-  if (mkdir(buf, 0777) && errno != EEXIST) return -1;
-  return 0;
-}
-
-/* a positive finite number from a flag's value */
-static int flag_number(const char *flag, const char *text, double *out) {
-  char *end = NULL;
-  double v = strtod(text, &end);
-  if (end == text || *end || !isfinite(v) || v <= 0) {
-    fprintf(stderr, "roverlab: %s \"%s\": expected a positive number\n", flag, text);
-    return -1;
-  }
-  *out = v;
-  return 0;
-}
-
-static int cmd_sim(int argc, char **argv) {
-  const char *scenario = NULL, *rover = NULL, *out = NULL, *assets_flag = NULL;
-  double duration = 0, speed = -1, dt = 0, hz = 0;
-  int quiet = 0;
-  SimOverride sets[MAX_SETS];
-  int nset = 0;
-  char err[2048];
-  for (int i = 0; i < argc; i++) {
-    const char *a = argv[i];
-    const char *val = (i + 1 < argc) ? argv[i + 1] : NULL;
-    int takes = strcmp(a, "--rover") == 0 || strcmp(a, "--set") == 0 ||
-                strcmp(a, "--duration") == 0 || strcmp(a, "--speed") == 0 ||
-                strcmp(a, "--dt") == 0 || strcmp(a, "--out") == 0 ||
-                strcmp(a, "--telemetry-hz") == 0 || strcmp(a, "--assets") == 0;
-    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-      usage_sim(stdout);
-      return 0;
-    }
-    if (takes && !val) {
-      fprintf(stderr, "roverlab sim: %s needs a value\n", a);
-      return EXIT_BAD_INPUT;
-    }
-    if (strcmp(a, "--rover") == 0) rover = argv[++i];
-    else if (strcmp(a, "--out") == 0) out = argv[++i];
-    else if (strcmp(a, "--assets") == 0) assets_flag = argv[++i];
-    else if (strcmp(a, "--set") == 0) {
-      if (nset == MAX_SETS) {
-        fprintf(stderr, "roverlab sim: more than %d --set options\n", MAX_SETS);
-        return EXIT_BAD_INPUT;
-      }
-      if (sim_override_parse(argv[++i], &sets[nset], err, sizeof err)) {
-        fprintf(stderr, "roverlab sim: %s\n", err);
-        return EXIT_BAD_INPUT;
-      }
-      nset++;
-    } else if (strcmp(a, "--duration") == 0) {
-      if (flag_number(a, argv[++i], &duration)) return EXIT_BAD_INPUT;
-    } else if (strcmp(a, "--speed") == 0) {
-      if (flag_number(a, argv[++i], &speed)) return EXIT_BAD_INPUT;
-    } else if (strcmp(a, "--dt") == 0) {
-      if (flag_number(a, argv[++i], &dt)) return EXIT_BAD_INPUT;
-    } else if (strcmp(a, "--telemetry-hz") == 0) {
-      if (flag_number(a, argv[++i], &hz)) return EXIT_BAD_INPUT;
-    } else if (strcmp(a, "--quiet") == 0) {
-      quiet = 1;
-    } else if (a[0] == '-') {
-      fprintf(stderr, "roverlab sim: unknown option \"%s\" (see roverlab sim --help)\n", a);
-      return EXIT_BAD_INPUT;
-    } else if (!scenario) {
-      scenario = a;
-    } else {
-      fprintf(stderr, "roverlab sim: a second scenario \"%s\": expected one\n", a);
-      return EXIT_BAD_INPUT;
-    }
-  }
-  if (!scenario) scenario = "flat_hard";
-  const char *assets = assets_dir(assets_flag);
-
-  /* load and validate everything before anything runs */
-  char spath[1024], rpath[1024];
-  if (resolve(assets, "scenarios", scenario, spath, sizeof spath)) {
-    fprintf(stderr, "roverlab sim: unknown scenario \"%s\": expected a file in %s/scenarios or a path to a scenario file\n", scenario, assets);
-    return EXIT_BAD_INPUT;
-  }
-  int used[MAX_SETS] = {0};
-  SimScenario *sc = sim_scenario_load(spath, sets, nset, used, err, sizeof err);
-  if (!sc) {
-    fprintf(stderr, "roverlab sim: %s\n", err);
-    return EXIT_BAD_INPUT;
-  }
-  if (duration > 0) sc->duration_s = duration;
-  if (speed > 0) sc->speed_m_s = speed;
-  if (dt > 0) sc->dt_s = dt;
-  if (hz > 0) sc->telemetry_hz = hz;
-  if (sc->settle_s >= sc->duration_s) {
-    fprintf(stderr, "roverlab sim: --duration %g: expected more than the scenario's settle_s (%g s)\n", sc->duration_s, sc->settle_s);
-    sim_scenario_free(sc);
-    return EXIT_BAD_INPUT;
-  }
-  if (sc->dt_s > 0.05) {
-    fprintf(stderr, "roverlab sim: --dt %g: expected a time step of at most 0.05 s\n", sc->dt_s);
-    sim_scenario_free(sc);
-    return EXIT_BAD_INPUT;
-  }
-  const char *rname = rover ? rover : sc->rover;
-  if (resolve(assets, "rovers", rname, rpath, sizeof rpath)) {
-    char list[256] = {0};
-    for (int i = 0; k_families[i]; i++)
-      snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", i ? ", " : "", k_families[i]);
-    if (rover)
-      fprintf(stderr, "roverlab sim: --rover \"%s\": unknown rover family: expected one of %s (files in %s/rovers) or a path to a rover file\n",
-              rname, list, assets);
-    else
-      fprintf(stderr, "roverlab sim: %s: $.rover: value \"%s\": unknown rover family: expected one of %s (files in %s/rovers) or a path to a rover file\n",
-              sc->file, rname, list, assets);
-    sim_scenario_free(sc);
-    return EXIT_BAD_INPUT;
-  }
-  SimOverride rsets[MAX_SETS];
-  int nr = 0;
-  for (int i = 0; i < nset; i++)
-    if (!used[i]) rsets[nr++] = sets[i];
-  SimRover *rv = sim_rover_load(rpath, rsets, nr, err, sizeof err);
-  if (!rv) {
-    fprintf(stderr, "roverlab sim: %s\n", err);
-    sim_scenario_free(sc);
-    return EXIT_BAD_INPUT;
-  }
-
-  /* outputs */
-  char outdir[1024], tpath[1100], mpath[1100];
-  if (out) snprintf(outdir, sizeof outdir, "%s", out);
-  else snprintf(outdir, sizeof outdir, "runs/%s", sc->name);
-  if (mkdir_p(outdir)) {
-    fprintf(stderr, "roverlab sim: --out %s: cannot create the folder (%s)\n", outdir, strerror(errno));
-    sim_rover_free(rv);
-    sim_scenario_free(sc);
-    return EXIT_BAD_INPUT;
-  }
-  snprintf(tpath, sizeof tpath, "%s/telemetry.csv", outdir);
-  snprintf(mpath, sizeof mpath, "%s/metrics.json", outdir);
-  FILE *tf = fopen(tpath, "w");
-  if (!tf) {
-    fprintf(stderr, "roverlab sim: %s: cannot write (%s)\n", tpath, strerror(errno));
-    sim_rover_free(rv);
-    sim_scenario_free(sc);
-    return EXIT_BAD_INPUT;
-  }
-  static char tbuf[1 << 16];
-  setvbuf(tf, tbuf, _IOFBF, sizeof tbuf);
-  SimRunOptions opt = {tf, 0};
-  SimRun *run = sim_run_create(rv, sc, &opt, err, sizeof err);
-  int rc = 0;
-  if (!run) {
-    fprintf(stderr, "roverlab sim: %s\n", err);
-    rc = 1;
-  } else {
-    sim_run_to_end(run);
-    const SimMetrics *m = sim_run_metrics(run);
-    if (fclose(tf)) {
-      fprintf(stderr, "roverlab sim: %s: write error\n", tpath);
-      rc = 1;
-    }
-    tf = NULL;
-    if (sim_metrics_write_json(m, rv, sc, mpath)) {
-      fprintf(stderr, "roverlab sim: %s: write error\n", mpath);
-      rc = 1;
-    }
-    if (m->outcome == SIM_UNSTABLE) rc = 1;
-    if (!quiet) {
-      printf("%s on %s: %s (%s)\n", sim_rover_family(rv), sc->name, sim_outcome_name(m->outcome), m->reason);
-      printf("  mass %.1f kg, distance %.3f m in %.1f s, avg power %.3f W, static stability %.1f deg, force-angle min %.1f N m\n",
-             m->mass_kg, m->distance_m, m->sim_time_s, m->avg_power_W, m->static_stability_deg, m->force_angle_min);
-      printf("  %.0fx real time (%ld steps of %.4g s)\n", m->real_time_factor, m->steps, sc->dt_s);
-      printf("  outputs: %s\n           %s\n", tpath, mpath);
-    }
-    sim_run_free(run);
-  }
-  if (tf) fclose(tf);
-  sim_rover_free(rv);
-  sim_scenario_free(sc);
-  return rc;
 }
 
 int main(int argc, char **argv) {
@@ -275,10 +34,14 @@ int main(int argc, char **argv) {
   }
   if (strcmp(cmd, "help") == 0) {
     if (argc > 2 && strcmp(argv[2], "sim") == 0) usage_sim(stdout);
+    else if (argc > 2 && strcmp(argv[2], "wheel") == 0) usage_wheel(stdout);
+    else if (argc > 2 && strcmp(argv[2], "plugins") == 0) usage_plugins(stdout);
     else usage_main(stdout);
     return 0;
   }
   if (strcmp(cmd, "sim") == 0) return cmd_sim(argc - 2, argv + 2);
+  if (strcmp(cmd, "wheel") == 0) return cmd_wheel(argc - 2, argv + 2);
+  if (strcmp(cmd, "plugins") == 0) return cmd_plugins(argc - 2, argv + 2);
   fprintf(stderr, "roverlab: unknown command \"%s\"\n", cmd);
   usage_main(stderr);
   return EXIT_BAD_INPUT;

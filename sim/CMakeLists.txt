@@ -1,5 +1,5 @@
 add_library(roverlab_sim OBJECT
-  params.c json_read.c massmodel.c rover_load.c scenario.c stability.c run.c metrics.c)
+  params.c json_read.c soil_load.c soils.c soil_contact.c wheelbed.c massmodel.c rover_load.c scenario.c stability.c run.c metrics.c)
 target_include_directories(roverlab_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${MATHEVAL_INCLUDE})
 target_link_libraries(roverlab_sim PUBLIC roverlab_terra PkgConfig::ODE PkgConfig::CJSON)
 target_compile_options(roverlab_sim PRIVATE ${ROVERLAB_WARNINGS})
@@ -8,4 +8,4 @@ target_compile_options(roverlab_sim PRIVATE ${ROVERLAB_WARNINGS})
 add_library(roverlab_static STATIC $<TARGET_OBJECTS:roverlab_terra> $<TARGET_OBJECTS:roverlab_sim>)
 target_include_directories(roverlab_static PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_SOURCE_DIR}/terra ${MATHEVAL_INCLUDE})
-target_link_libraries(roverlab_static PUBLIC PkgConfig::ODE PkgConfig::CJSON ${MATHEVAL_LIB} ${M_LIB})
+target_link_libraries(roverlab_static PUBLIC PkgConfig::ODE PkgConfig::CJSON ${MATHEVAL_LIB} ${M_LIB} ${CMAKE_DL_LIBS})

@@ -39,10 +39,29 @@ int sim_metrics_write_json(const SimMetrics *m, const SimRover *r, const SimScen
   cJSON_AddNumberToObject(o, "mean_speed_m_s", m->mean_speed_m_s);
   cJSON_AddNumberToObject(o, "mean_slip", m->mean_slip);
   cJSON_AddNumberToObject(o, "max_sinkage_m", m->max_sinkage_m);
+  cJSON_AddNumberToObject(o, "traction_N", m->traction_N);
+  if (s->soil[0]) {
+    cJSON_AddStringToObject(o, "soil", s->soil);
+    cJSON_AddNumberToObject(o, "soil_warnings", (double)m->soil_warnings);
+  }
+  if (m->ndrawbar > 0) {
+    /* the drawbar pull curve: per load stage, means over its second half */
+    cJSON *db = cJSON_AddArrayToObject(o, "drawbar_pull");
+    for (int k = 0; k < m->ndrawbar; k++) {
+      cJSON *e = cJSON_CreateObject();
+      cJSON_AddNumberToObject(e, "load_N", m->drawbar_load_N[k]);
+      cJSON_AddNumberToObject(e, "slip", m->drawbar_slip[k]);
+      cJSON_AddNumberToObject(e, "traction_N", m->drawbar_traction_N[k]);
+      cJSON_AddNumberToObject(e, "speed_m_s", m->drawbar_speed_m_s[k]);
+      cJSON_AddItemToArray(db, e);
+    }
+  }
   cJSON_AddNumberToObject(o, "sim_time_s", m->sim_time_s);
   cJSON_AddNumberToObject(o, "wall_time_s", m->wall_time_s);
   cJSON_AddNumberToObject(o, "real_time_factor", m->real_time_factor);
   cJSON_AddNumberToObject(o, "steps", (double)m->steps);
+  cJSON_AddNumberToObject(o, "ode_wall_s", m->ode_wall_s);
+  cJSON_AddNumberToObject(o, "soil_wall_s", m->soil_wall_s);
   cJSON_AddNumberToObject(o, "dt_s", s->dt_s);
   cJSON *com = cJSON_AddArrayToObject(o, "com_m");
   for (int k = 0; k < 3; k++) cJSON_AddItemToArray(com, cJSON_CreateNumber(r->com[k]));

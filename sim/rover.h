@@ -47,6 +47,8 @@ typedef struct SimBody {
   double mass_kg;       /* sum of its parts */
   double com[3];        /* world, nominal pose [m] */
   double inertia[6];    /* about com, world axes [kg m^2] */
+  int grouser_count;    /* from its wheel part, if any */
+  double grouser_height_m;
 } SimBody;
 
 typedef enum SimJointType { SIM_JOINT_HINGE = 0, SIM_JOINT_BALL, SIM_JOINT_FIXED } SimJointType;
@@ -85,6 +87,8 @@ typedef struct SimWheel {
   int body;     /* the wheel body */
   int joint;    /* its drive joint (a hinge with a speed actuator) */
   double radius_m, width_m;
+  int grouser_count;
+  double grouser_height_m;
 } SimWheel;
 
 typedef struct SimRover {

@@ -112,6 +112,10 @@ static int read_part(SimJsonCtx *c, SimRover *r, int bi, const cJSON *o, const c
     if (read_axis(c, p, o, "axis", path, y_axis, ax)) return -1;
     double ia, itr;
     sim_mass_wheel(rad, w, t, rho, phi, hub, ng, hg, tg, &pt->mass_kg, &ia, &itr);
+    if (ng > 1000 || ng != floor(ng))
+      return sim_json_fail(c, path, "grousers %g: expected a whole number up to 1000", ng);
+    r->body[pt->body].grouser_count = (int)ng;
+    r->body[pt->body].grouser_height_m = hg;
     inertia_axisym(pt->mass_kg, ia, itr, ax, pt->inertia);
   } else if (strcmp(type, "link") == 0) {
     pt->type = SIM_PART_LINK;
@@ -367,6 +371,8 @@ static int read_wheels(SimJsonCtx *c, SimRover *r, const cJSON *arr) {
       return sim_json_fail(c, sim_json_path_key(pp, sizeof pp, path, "joint"), "value \"%s\": expected the hinge with a speed actuator whose child is the wheel body", joint);
     w->radius_m = s->size[0];
     w->width_m = s->size[1];
+    w->grouser_count = r->body[w->body].grouser_count;
+    w->grouser_height_m = r->body[w->body].grouser_height_m;
     r->nwheel++;
   }
   if (r->nwheel < 3) return sim_json_fail(c, "$.wheels", "%d wheels: expected at least 3", r->nwheel);

@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include "run_internal.h"
+#include "soil_contact.h"
 #include "stability.h"
 
 #define DEG (M_PI / 180.0)
@@ -345,7 +346,51 @@ static void warm_up(SimRun *run) {
     dBodySetForce(run->solid[i], 0, 0, 0);
     dBodySetTorque(run->solid[i], 0, 0, 0);
   }
+  memset(run->wst, 0, sizeof run->wst);
   dRandSetSeed(0);
+}
+
+/* the deformable terrain of a soft-soil scenario */
+static int build_soil(SimRun *run, char *err, size_t err_size) {
+  const SimScenario *sc = run->sc;
+  for (int w = 0; w < run->rv->nwheel; w++) run->is_wheel[run->rv->wheel[w].body] = 1;
+  if (!sc->soil[0]) return 0;
+  const SimSoilSet *ss = run->opt.soils;
+  if (!ss || ss->n < 1) {
+    snprintf(err, err_size, "%s: soil \"%s\": expected the scenario's soils loaded "
+             "(sim_soils_load) and passed in SimRunOptions.soils", sc->file, sc->soil);
+    return -1;
+  }
+  run->soils = ss;
+  char herr[256];
+  run->hf = terra_hf_create(&sc->ground, sc->terrain_centre[0], sc->terrain_centre[1],
+                            sc->terrain_length_m, sc->terrain_width_m, sc->terrain_cell_m, 0,
+                            herr, sizeof herr);
+  if (!run->hf) {
+    snprintf(err, err_size, "%s: $.terrain: %s", sc->file, herr);
+    return -1;
+  }
+  for (int p = 0; p < sc->npatch; p++) {
+    int id = 0;
+    for (int i = 0; i < ss->n; i++)
+      if (strcmp(ss->soil[i].name, sc->patch[p].soil) == 0 ||
+          strcmp(ss->soil[i].file, sc->patch[p].soil) == 0)
+        id = i;
+    terra_hf_set_soil_rect(run->hf, sc->patch[p].x_m[0], sc->patch[p].x_m[1], sc->patch[p].y_m[0],
+                           sc->patch[p].y_m[1], (uint8_t)id);
+  }
+  double gmag = sqrt(dot3(sc->gravity, sc->gravity));
+  for (int w = 0; w < run->rv->nwheel; w++) {
+    const SimWheel *wh = &run->rv->wheel[w];
+    TerraWheelIn *in = &run->win[w];
+    in->r_m = wh->radius_m;
+    in->b_m = wh->width_m;
+    in->nslice = sc->slices;
+    in->grouser_count = wh->grouser_count;
+    in->grouser_height_m = wh->grouser_height_m;
+    in->gravity_m_s2 = gmag;
+  }
+  return 0;
 }
 
 SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOptions *opt,
@@ -371,6 +416,13 @@ SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOp
   dWorldSetContactSurfaceLayer(run->world, 1e-4);
   dWorldSetAutoDisableFlag(run->world, 0);
   start_transform(run);
+  if (build_soil(run, err, err_size)) {
+    dJointGroupDestroy(run->contact_group);
+    dWorldDestroy(run->world);
+    dCloseODE();
+    free(run);
+    return NULL;
+  }
   build_ground(run);
   build_bodies(run);
   build_joints(run);
@@ -394,9 +446,10 @@ SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOp
   run->m.nwheel = rv->nwheel;
   run->m.outcome = SIM_RUNNING;
   warm_up(run);
+  run->soil_wall_s = 0;
+  run->ode_wall_s = 0;
   write_header(run);
   run->wall_start = now_s();
-  (void)err;
   return run;
 }
 
@@ -405,6 +458,7 @@ void sim_run_free(SimRun *run) {
   for (int i = 0; i < run->rv->nbody; i++)
     if (run->geom[i]) dGeomDestroy(run->geom[i]);
   for (int i = 0; i < run->nground; i++) dGeomDestroy(run->ground[i]);
+  terra_hf_free(run->hf);
   dJointGroupDestroy(run->contact_group);
   dWorldDestroy(run->world);
   dCloseODE();
@@ -470,6 +524,22 @@ static void apply_controls(SimRun *run) {
 }
 
 /* rover-ground contacts into contact joints with feedback */
+/* each wheel over soft soil: terra's slice forces, applied for the coming step */
+static void soil_contacts(SimRun *run) {
+  const SimRover *rv = run->rv;
+  double t0 = now_s();
+  for (int w = 0; w < rv->nwheel; w++) {
+    double ax[3];
+    hinge_axis(run, rv->wheel[w].joint, ax);
+    TerraWheelIn *in = &run->win[w];
+    sim_soil_wheel_state(run->body[rv->wheel[w].body], ax, in);
+    terra_wheel_soil(run->hf, &run->soils->table, in, &run->wst[w], &run->wout[w]);
+    run->wjoint[w] = sim_soil_apply(run->world, run->contact_group, run->body[rv->wheel[w].body],
+                                    &run->wout[w], run->sc->dt_s, in->gravity_m_s2, &run->wfb[w]);
+  }
+  run->soil_wall_s += now_s() - t0;
+}
+
 static void collide(SimRun *run) {
   const SimRover *rv = run->rv;
   dJointGroupEmpty(run->contact_group);
@@ -483,11 +553,19 @@ static void collide(SimRun *run) {
     for (int g = 0; g < run->nground; g++) {
       int n = dCollide(run->geom[b], run->ground[g], 8, cg, sizeof cg[0]);
       for (int k = 0; k < n && run->ncontact < SIM_MAX_CONTACTS; k++) {
+        double mu = run->sc->mu;
+        if (run->hf && run->is_wheel[b]) {
+          /* a wheel meets the rigid ground only where the soil is rigid */
+          int sid = terra_hf_soil_at(run->hf, cg[k].pos[0], cg[k].pos[1], 0);
+          const TerraSoilEntry *se = &run->soils->table.e[sid < run->soils->table.n ? sid : 0];
+          if (!(se->model->flags & TERRA_MODEL_RIGID)) continue;
+          mu = se->soil.mu;
+        }
         dContact c;
         memset(&c, 0, sizeof c);
         c.geom = cg[k];
         c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-        c.surface.mu = run->sc->mu;
+        c.surface.mu = mu;
         c.surface.soft_erp = erp;
         c.surface.soft_cfm = cfm;
         dJointID cj = dJointCreateContact(run->world, run->contact_group, &c);
@@ -502,6 +580,7 @@ static void collide(SimRun *run) {
       }
     }
   }
+  if (run->hf) soil_contacts(run);
 }
 
 /* per-wheel torque, speed, contact forces and slip after the solver */
@@ -528,6 +607,32 @@ static void read_wheels(SimRun *run) {
       run->w_contact[w] = SIM_CONTACT_RIGID;
     }
     run->w_slip[w] = 0;
+    run->w_sinkage[w] = 0;
+    if (run->hf && run->wout[w].soil_slices) {
+      /* soft soil: the soil's force on the wheel (explicit part plus the shear joint's) */
+      const TerraWheelOut *o = &run->wout[w];
+      double f[3];
+      sim_soil_force(o, run->wjoint[w], &run->wfb[w], f);
+      double fz = dot3(f, o->n), fx = dot3(f, o->d);
+      /* heading sense: d follows the travel, the metric follows the wheel's forward */
+      double fwd0[3];
+      cross3(ax, o->n, fwd0);
+      double sgn = dot3(fwd0, o->d) >= 0 ? 1 : -1;
+      double fsn = 0, fsx = 0;
+      if (run->w_contact[w] == SIM_CONTACT_RIGID) {
+        for (int c = 0; c < run->ncontact; c++) {
+          if (run->contact_body[c] != bi) continue;
+          fsn += dot3(run->contact_fb[c].f1, o->n);
+          fsx += dot3(run->contact_fb[c].f1, o->d);
+        }
+      }
+      run->w_fz[w] = fz + fsn;
+      run->w_fx[w] = sgn * (fx + fsx);
+      run->w_slip[w] = o->slip;
+      run->w_sinkage[w] = o->sinkage_m;
+      run->w_contact[w] = SIM_CONTACT_SOIL;
+      continue;
+    }
     if (run->w_contact[w] == SIM_CONTACT_NONE) continue;
     double nn = sqrt(dot3(nsum, nsum));
     double n[3] = {nsum[0] / nn, nsum[1] / nn, nsum[2] / nn};
@@ -625,7 +730,9 @@ static void euler_deg(const dReal *R, double *roll, double *pitch, double *yaw) 
   *roll = atan2(R[9], R[10]) / DEG;
 }
 
-static const char *contact_name(int c) { return c == SIM_CONTACT_RIGID ? "rigid" : "none"; }
+static const char *contact_name(int c) {
+  return c == SIM_CONTACT_RIGID ? "rigid" : (c == SIM_CONTACT_SOIL ? "soil" : "none");
+}
 
 static void write_row(SimRun *run) {
   FILE *f = run->opt.telemetry;
@@ -637,7 +744,7 @@ static void write_row(SimRun *run) {
   fprintf(f, "%.4f,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f", run->t, p[0], p[1], p[2], roll,
           pitch, yaw, v[0], v[1], v[2]);
   for (int w = 0; w < run->rv->nwheel; w++)
-    fprintf(f, ",%.6f,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%s", 0.0, run->w_slip[w], run->w_torque[w],
+    fprintf(f, ",%.6f,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%s", run->w_sinkage[w], run->w_slip[w], run->w_torque[w],
             run->w_omega[w], fabs(run->w_torque[w] * run->w_omega[w]), run->w_fz[w], run->w_fx[w],
             contact_name(run->w_contact[w]));
   fprintf(f, ",%.4f,%.4f\n", run->ssm_rad / DEG, run->beta);
@@ -655,9 +762,34 @@ static SimOutcome finish(SimRun *run, SimOutcome o, const char *reason) {
   m->distance_m = run->progress_m;
   m->mean_speed_m_s = T > 0 ? run->progress_m / T : 0;
   m->mean_slip = run->slip_n ? run->slip_sum / (double)run->slip_n : 0;
+  m->traction_N = run->traction_n ? run->traction_sum / (double)run->traction_n : 0;
+  m->ode_wall_s = run->ode_wall_s;
+  m->soil_wall_s = run->soil_wall_s;
+  m->soil_warnings = 0;
+  for (int w = 0; w < run->rv->nwheel; w++) m->soil_warnings += run->wst[w].warnings;
+  m->ndrawbar = 0;
+  for (int k = 0; k < run->sc->ndrawbar; k++) {
+    if (!run->db_n[k]) break;
+    double nn = (double)run->db_n[k];
+    m->drawbar_load_N[k] = run->sc->drawbar_N[k];
+    m->drawbar_slip[k] = run->db_slip[k] / nn;
+    m->drawbar_traction_N[k] = run->db_dp[k] / nn;
+    m->drawbar_speed_m_s[k] = run->db_speed[k] / nn;
+    m->ndrawbar = k + 1;
+  }
   if (!isfinite(m->static_stability_deg)) m->static_stability_deg = 0;
   if (!isfinite(m->force_angle_min)) m->force_angle_min = 0;
   return o;
+}
+
+/* the drawbar stage now, -1 before driving or without a drawbar load */
+static int drawbar_stage(const SimRun *run) {
+  const SimScenario *sc = run->sc;
+  if (sc->ndrawbar <= 0) return -1;
+  double td = run->t - sc->settle_s;
+  if (td < 0) return -1;
+  int k = (int)(td / sc->drawbar_stage_s);
+  return k < sc->ndrawbar ? k : sc->ndrawbar - 1;
 }
 
 SimOutcome sim_run_step(SimRun *run) {
@@ -668,12 +800,25 @@ SimOutcome sim_run_step(SimRun *run) {
 
   /* controllers, contacts, solver */
   apply_controls(run);
+  int stage = drawbar_stage(run);
+  if (stage >= 0) {
+    /* the drawbar load pulls the chassis back along the start heading */
+    double F = sc->drawbar_N[stage];
+    dBodyAddForce(run->body[0], -F * run->heading[0], -F * run->heading[1], -F * run->heading[2]);
+  }
   collide(run);
   double t_ode = now_s();
   dWorldQuickStep(run->world, h);
   run->ode_wall_s += now_s() - t_ode;
   run->t += h;
   run->m.steps++;
+  if (run->hf) {
+    /* the ruts: each wheel presses the soil behind its lowest point */
+    double t_soil = now_s();
+    for (int w = 0; w < rv->nwheel; w++)
+      terra_wheel_deform(run->hf, &run->soils->table, &run->win[w], &run->wst[w], &run->wout[w]);
+    run->soil_wall_s += now_s() - t_soil;
+  }
 
   /* a broken state ends the run before anything reads it */
   int broken = state_broken(run);
@@ -702,6 +847,32 @@ SimOutcome sim_run_step(SimRun *run) {
       if (run->w_contact[w] != SIM_CONTACT_NONE) {
         run->slip_sum += run->w_slip[w];
         run->slip_n++;
+      }
+    }
+    double traction = 0;
+    for (int w = 0; w < rv->nwheel; w++) {
+      traction += run->w_fx[w];
+      if (run->w_sinkage[w] > run->m.max_sinkage_m) run->m.max_sinkage_m = run->w_sinkage[w];
+    }
+    run->traction_sum += traction;
+    run->traction_n++;
+    if (stage >= 0) {
+      /* the second half of each stage, once the rover has settled to the load */
+      double ts = run->t - sc->settle_s - stage * sc->drawbar_stage_s;
+      if (ts > 0.5 * sc->drawbar_stage_s) {
+        double sl = 0;
+        int nc = 0;
+        for (int w = 0; w < rv->nwheel; w++)
+          if (run->w_contact[w] != SIM_CONTACT_NONE) {
+            sl += run->w_slip[w];
+            nc++;
+          }
+        const dReal *v0 = dBodyGetLinearVel(run->body[0]);
+        double vv[3] = {v0[0], v0[1], v0[2]};
+        run->db_slip[stage] += nc ? sl / nc : 0;
+        run->db_dp[stage] += traction;
+        run->db_speed[stage] += dot3(vv, run->heading);
+        run->db_n[stage]++;
       }
     }
     if (run->ssm_rad / DEG < run->m.static_stability_deg)

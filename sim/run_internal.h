@@ -6,11 +6,17 @@
 
 #include "rover.h"
 #include "sim.h"
+#include "soils.h"
+#include "wheel_soil.h"
 
 #define SIM_MAX_CONTACTS 512
 #define SIM_PROGRESS_HISTORY 1024
 
-typedef enum SimContactState { SIM_CONTACT_NONE = 0, SIM_CONTACT_RIGID } SimContactState;
+typedef enum SimContactState {
+  SIM_CONTACT_NONE = 0,
+  SIM_CONTACT_RIGID,
+  SIM_CONTACT_SOIL
+} SimContactState;
 
 typedef struct SimRun {
   const SimRover *rv;
@@ -25,6 +31,7 @@ typedef struct SimRun {
   int group[SIM_MAX_BODIES];         /* model body -> solid index */
   int welded[SIM_MAX_JOINTS];        /* joint replaced by welding its bodies together */
   dGeomID geom[SIM_MAX_BODIES];
+  int is_wheel[SIM_MAX_BODIES];      /* model body is a wheel */
   dJointID joint[SIM_MAX_JOINTS];
   dJointFeedback joint_fb[SIM_MAX_JOINTS];
   dGeomID ground[2];
@@ -48,6 +55,22 @@ typedef struct SimRun {
   double w_integral[SIM_MAX_WHEELS];   /* speed loop integral term [N m] */
   double w_cmd_torque[SIM_MAX_WHEELS]; /* torque the controller applies this step [N m] */
   int w_contact[SIM_MAX_WHEELS];
+  double w_sinkage[SIM_MAX_WHEELS]; /* below the virgin surface [m] */
+
+  /* soft soil: the deformable terrain and each wheel's contact with it */
+  const SimSoilSet *soils;
+  TerraHeightfield *hf;
+  TerraWheelIn win[SIM_MAX_WHEELS];
+  TerraWheelState wst[SIM_MAX_WHEELS];
+  TerraWheelOut wout[SIM_MAX_WHEELS];
+  dJointID wjoint[SIM_MAX_WHEELS];
+  dJointFeedback wfb[SIM_MAX_WHEELS];
+  double soil_wall_s;               /* wall time in the soil contact and deformation [s] */
+  double traction_sum;              /* sum over driving steps of the wheels' net traction */
+  long traction_n;
+  /* drawbar pull stages: sums over the second half of each stage */
+  double db_slip[SIM_MAX_DRAWBAR], db_dp[SIM_MAX_DRAWBAR], db_speed[SIM_MAX_DRAWBAR];
+  long db_n[SIM_MAX_DRAWBAR];
 
   /* stability of the last step */
   double ssm_rad, beta;

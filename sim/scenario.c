@@ -1,4 +1,5 @@
 /* scenario.c - scenario files: ground, gravity, start pose, drive command, run limits. */
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -38,7 +39,11 @@ static const char *const k_keys[] = {"name", "description", "rover", "parameters
                                      "gravity", "ground", "start", "drive", "duration_s",
                                      "settle_s", "dt_s", "goal_m", "stuck", "tipped_deg",
                                      "max_wall_s", "telemetry_hz", "solver_iterations", "held_joints",
-                                     NULL};
+                                     "soil", "model", "terrain", "drawbar", NULL};
+static const char *const k_terrain_keys[] = {"length_m", "width_m", "cell_m", "centre_m",
+                                             "slices", "berm_fraction", "patches", NULL};
+static const char *const k_patch_keys[] = {"x_m", "y_m", "soil", NULL};
+static const char *const k_drawbar_keys[] = {"loads_N", "stage_s", NULL};
 static const char *const k_ground_keys[] = {"type", "friction", "slope_deg", "step_x_m",
                                             "step_height_m", NULL};
 static const char *const k_start_keys[] = {"position_m", "yaw_deg", NULL};
@@ -105,6 +110,86 @@ static int add_params(SimJsonCtx *c, SimParams *p, const cJSON *root) {
   return 0;
 }
 
+static int is_name(const char *s) {
+  if (!*s) return 0;
+  for (; *s; s++)
+    if (!(isalnum((unsigned char)*s) || *s == '_' || *s == '-' || *s == '.' || *s == '/')) return 0;
+  return 1;
+}
+
+/* soil, terrain grid and patches, drawbar load stages */
+static int read_soft_ground(SimJsonCtx *c, const SimParams *p, const cJSON *root, SimScenario *s) {
+  if (sim_json_string(c, root, "soil", "$", 0, "", s->soil, sizeof s->soil) ||
+      sim_json_string(c, root, "model", "$", 0, "", s->model, sizeof s->model))
+    return -1;
+  if (s->soil[0] && !is_name(s->soil)) return sim_json_fail(c, "$.soil", "value \"%s\": expected a soil name or file", s->soil);
+  if (s->model[0] && !is_name(s->model)) return sim_json_fail(c, "$.model", "value \"%s\": expected a soil model name", s->model);
+  const cJSON *t = cJSON_GetObjectItemCaseSensitive(root, "terrain");
+  if (t && !s->soil[0]) return sim_json_fail(c, "$.terrain", "a terrain grid without a soil: expected \"soil\" beside it");
+  s->slices = 4;
+  s->berm_fraction = 0.2;
+  s->terrain_cell_m = 0.02;
+  s->terrain_length_m = 10;
+  s->terrain_width_m = 4;
+  double centre_dflt[2] = {s->start[0] + 4, s->start[1]};
+  memcpy(s->terrain_centre, centre_dflt, sizeof centre_dflt);
+  if (t) {
+    double sl;
+    if (sim_json_check_keys(c, t, "$.terrain", k_terrain_keys) ||
+        sim_json_value(c, p, t, "length_m", "$.terrain", 0, 10, SIM_POSITIVE, "m", &s->terrain_length_m) ||
+        sim_json_value(c, p, t, "width_m", "$.terrain", 0, 4, SIM_POSITIVE, "m", &s->terrain_width_m) ||
+        sim_json_value(c, p, t, "cell_m", "$.terrain", 0, 0.02, SIM_POSITIVE, "m", &s->terrain_cell_m) ||
+        sim_json_vec(c, p, t, "centre_m", "$.terrain", 0, 2, centre_dflt, s->terrain_centre) ||
+        sim_json_value(c, p, t, "slices", "$.terrain", 0, 4, SIM_POSITIVE, NULL, &sl) ||
+        sim_json_value(c, p, t, "berm_fraction", "$.terrain", 0, 0.2, SIM_UNIT, NULL, &s->berm_fraction))
+      return -1;
+    if (!(s->terrain_cell_m >= 0.005 && s->terrain_cell_m <= 0.2))
+      return sim_json_fail(c, "$.terrain.cell_m", "value %g: expected a cell size from 0.005 to 0.2 m", s->terrain_cell_m);
+    if (sl != floor(sl) || sl > 32) return sim_json_fail(c, "$.terrain.slices", "value %g: expected a whole number from 1 to 32", sl);
+    s->slices = (int)sl;
+    if (s->terrain_length_m * s->terrain_width_m / (s->terrain_cell_m * s->terrain_cell_m) > 5e7)
+      return sim_json_fail(c, "$.terrain", "%g x %g m at %g m cells: expected at most 5e7 cells", s->terrain_length_m, s->terrain_width_m, s->terrain_cell_m);
+    const cJSON *pa = cJSON_GetObjectItemCaseSensitive(t, "patches");
+    if (pa) {
+      if (sim_json_expect_array(c, pa, "$.terrain.patches")) return -1;
+      int i = 0;
+      for (const cJSON *o = pa->child; o; o = o->next, i++) {
+        char path[64];
+        sim_json_path_index(path, sizeof path, "$.terrain.patches", i);
+        if (i >= SIM_MAX_PATCHES) return sim_json_fail(c, path, "too many patches: expected at most %d", SIM_MAX_PATCHES);
+        if (sim_json_check_keys(c, o, path, k_patch_keys) ||
+            sim_json_vec(c, p, o, "x_m", path, 1, 2, NULL, s->patch[i].x_m) ||
+            sim_json_vec(c, p, o, "y_m", path, 1, 2, NULL, s->patch[i].y_m) ||
+            sim_json_string(c, o, "soil", path, 1, NULL, s->patch[i].soil, sizeof s->patch[i].soil))
+          return -1;
+        char pp[96];
+        if (!(s->patch[i].x_m[0] < s->patch[i].x_m[1]))
+          return sim_json_fail(c, sim_json_path_key(pp, sizeof pp, path, "x_m"), "value [%g, %g]: expected [low, high] with low < high", s->patch[i].x_m[0], s->patch[i].x_m[1]);
+        if (!(s->patch[i].y_m[0] < s->patch[i].y_m[1]))
+          return sim_json_fail(c, sim_json_path_key(pp, sizeof pp, path, "y_m"), "value [%g, %g]: expected [low, high] with low < high", s->patch[i].y_m[0], s->patch[i].y_m[1]);
+        if (!is_name(s->patch[i].soil)) return sim_json_fail(c, sim_json_path_key(pp, sizeof pp, path, "soil"), "value \"%s\": expected a soil name or file", s->patch[i].soil);
+      }
+      s->npatch = i;
+    }
+  }
+  const cJSON *db = cJSON_GetObjectItemCaseSensitive(root, "drawbar");
+  if (db) {
+    if (sim_json_check_keys(c, db, "$.drawbar", k_drawbar_keys) ||
+        sim_json_value(c, p, db, "stage_s", "$.drawbar", 1, 0, SIM_POSITIVE, "s", &s->drawbar_stage_s))
+      return -1;
+    const cJSON *ld = cJSON_GetObjectItemCaseSensitive(db, "loads_N");
+    if (!ld) return sim_json_fail(c, "$.drawbar.loads_N", "missing required field: expected an array of loads in N");
+    if (sim_json_expect_array(c, ld, "$.drawbar.loads_N")) return -1;
+    int n = cJSON_GetArraySize(ld);
+    if (n < 1 || n > SIM_MAX_DRAWBAR) return sim_json_fail(c, "$.drawbar.loads_N", "%d loads: expected 1 to %d", n, SIM_MAX_DRAWBAR);
+    if (sim_json_vec(c, p, db, "loads_N", "$.drawbar", 1, n, NULL, s->drawbar_N)) return -1;
+    for (int i = 0; i < n; i++)
+      if (!(s->drawbar_N[i] >= 0)) return sim_json_fail(c, "$.drawbar.loads_N", "value %g: expected loads >= 0 N", s->drawbar_N[i]);
+    s->ndrawbar = n;
+  }
+  return 0;
+}
+
 static int load_scenario(SimJsonCtx *c, const cJSON *root, const SimOverride *ovr, int novr,
                          int *used, SimScenario *s) {
   if (sim_json_check_keys(c, root, "$", k_keys)) return -1;
@@ -162,6 +247,7 @@ static int load_scenario(SimJsonCtx *c, const cJSON *root, const SimOverride *ov
     memcpy(s->start, start_dflt, sizeof s->start);
   }
   s->start_yaw_rad = yaw * DEG;
+  if (read_soft_ground(c, p, root, s)) return -1;
   /* drive command */
   const cJSON *dr = cJSON_GetObjectItemCaseSensitive(root, "drive");
   if (!dr) return sim_json_fail(c, "$.drive", "missing required field: expected {\"speed_m_s\": ...}");

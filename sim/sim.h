@@ -20,6 +20,8 @@
 #include "terra.h"
 
 #define SIM_OVERRIDE_NAME_MAX 64
+#define SIM_MAX_PATCHES 7
+#define SIM_MAX_DRAWBAR 16
 
 /* one --set name=value */
 typedef struct SimOverride {
@@ -74,6 +76,23 @@ typedef struct SimScenario {
   int solver_iterations;  /* ODE QuickStep iterations */
   int servo_held_joints;  /* 1: position-held joints are ODE hinges with servos;
                              0: welded (their bodies merged) while their target is fixed */
+  /* soft ground: a deformable heightfield over the ground, of soil `soil` with patches of
+   * others; soil[0] == 0 means rigid ground everywhere (Coulomb friction mu) */
+  char soil[64];          /* soil name (assets/soils) or file */
+  char model[64];         /* soil model overriding the soils' own, "" = theirs */
+  int npatch;
+  struct {
+    double x_m[2], y_m[2]; /* axis-aligned rectangle, world */
+    char soil[64];
+  } patch[SIM_MAX_PATCHES];
+  double terrain_length_m, terrain_width_m, terrain_cell_m;
+  double terrain_centre[2];
+  int slices;             /* lateral slices per wheel */
+  double berm_fraction;   /* share of displaced soil pushed ahead of a wheel */
+  /* drawbar pull: a horizontal load on the chassis against the travel, in stages */
+  int ndrawbar;
+  double drawbar_N[SIM_MAX_DRAWBAR];
+  double drawbar_stage_s;
   void *params;           /* the scenario's own parameters (SimParams) */
 } SimScenario;
 
@@ -97,9 +116,12 @@ typedef enum SimOutcome {
 } SimOutcome;
 const char *sim_outcome_name(SimOutcome o);
 
+struct SimSoilSet;
+
 typedef struct SimRunOptions {
   FILE *telemetry;        /* CSV stream, or NULL for none */
   int lock_passive;       /* passive joints held rigid (tests) */
+  const struct SimSoilSet *soils; /* the scenario's soils (soils.h); required when it has one */
 } SimRunOptions;
 
 #define SIM_MAX_WHEEL_METRICS 8
@@ -114,7 +136,15 @@ typedef struct SimMetrics {
   double force_angle_min;    /* min over the run of Papadopoulos-Rey beta [N m] */
   double distance_m;         /* progress along the start heading (along the ground) */
   double mean_slip;          /* mean over wheels in contact and time */
-  double max_sinkage_m;      /* 0 on rigid ground */
+  double max_sinkage_m;      /* largest wheel sinkage below the virgin surface; 0 on rigid */
+  double traction_N;         /* mean over the driving time of the wheels' net traction (sum of
+                                their ground forces along their headings) */
+  long soil_warnings;        /* degenerate soil-contact slices (buried wheel, walls) */
+  double soil_wall_s;        /* wall time in the soil contact and deformation */
+  double ode_wall_s;         /* wall time in ODE's step */
+  int ndrawbar;              /* drawbar pull stages: load, mean slip, traction, speed */
+  double drawbar_load_N[SIM_MAX_DRAWBAR], drawbar_slip[SIM_MAX_DRAWBAR];
+  double drawbar_traction_N[SIM_MAX_DRAWBAR], drawbar_speed_m_s[SIM_MAX_DRAWBAR];
   double sim_time_s, wall_time_s, real_time_factor;
   double mean_speed_m_s;     /* distance / driving time */
   long steps;

@@ -3,11 +3,15 @@ function(roverlab_test name src)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE roverlab_static)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/sim)
-  target_compile_definitions(${name} PRIVATE ROVERLAB_ASSETS_BUILD="${ROVERLAB_ASSETS_BUILD}")
+  target_compile_definitions(${name} PRIVATE ROVERLAB_ASSETS_BUILD="${ROVERLAB_ASSETS_BUILD}"
+    ROVERLAB_PLUGINS_BUILD="${ROVERLAB_PLUGINS_BUILD}")
   target_compile_options(${name} PRIVATE ${ROVERLAB_WARNINGS} -Wno-missing-prototypes)
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim/stability.cmake)
+# soil files (sim/soil_load.c); soil models and their plugin host (plugins/, terra/)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sim/soil.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/terra/terra.cmake)
 
 roverlab_test(test_statics sim/test_statics.c)
 add_test(NAME sim_static_equilibrium COMMAND test_statics)

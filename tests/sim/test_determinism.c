@@ -16,7 +16,7 @@ static char *telemetry(const char *family, const char *scenario, size_t *len) {
   sc->telemetry_hz = 100;
   char *buf = NULL;
   FILE *f = open_memstream(&buf, len);
-  SimRunOptions opt = {f, 0};
+  SimRunOptions opt = {f, 0, NULL};
   SimRun *run = tu_run(rv, sc, &opt);
   sim_run_to_end(run);
   sim_run_free(run);

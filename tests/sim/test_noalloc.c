@@ -36,7 +36,7 @@ static void check(const char *family, const char *scenario) {
   FILE *f = fopen("/dev/null", "w");
   static char buf[1 << 16];
   setvbuf(f, buf, _IOFBF, sizeof buf);
-  SimRunOptions opt = {f, 0};
+  SimRunOptions opt = {f, 0, NULL};
   SimRun *run = tu_run(rv, sc, &opt);
   long before = g_allocs;
   for (int i = 0; i < 1000; i++) sim_run_step(run);

@@ -1,0 +1,80 @@
+/* common.c - what every command shares: the assets and plugin folders, resolving names,
+ * numbers from flags, output folders. */
+#include "common.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* the assets folder: flag, environment, then the build tree's or the installed one */
+const char *cli_assets_dir(const char *flag) {
+  if (flag) return flag;
+  const char *env = getenv("ROVERLAB_ASSETS");
+  if (env && *env) return env;
+  struct stat st;
+  if (stat(ROVERLAB_ASSETS_BUILD, &st) == 0) return ROVERLAB_ASSETS_BUILD;
+  return ROVERLAB_ASSETS_INSTALL;
+}
+
+static int is_path(const char *s) {
+  size_t n = strlen(s);
+  return strchr(s, '/') || (n > 5 && strcmp(s + n - 5, ".json") == 0);
+}
+
+/* a name in assets/<kind>/ or a path; returns 0, or prints the error and returns -1 */
+int cli_resolve(const char *assets, const char *kind, const char *name, char *out,
+                   size_t size) {
+  if (is_path(name)) {
+    snprintf(out, size, "%s", name);
+    return 0;
+  }
+  snprintf(out, size, "%s/%s/%s.json", assets, kind, name);
+  if (access(out, R_OK) == 0) return 0;
+  return -1;
+}
+
+int cli_mkdir_p(const char *dir) {
+  char buf[1024];
+  snprintf(buf, sizeof buf, "%s", dir);
+  for (char *p = buf + 1; *p; p++) {
+    if (*p != '/') continue;
+    *p = 0;
+    if (mkdir(buf, 0777) && errno != EEXIST) return -1;
+    *p = '/';
+  }
+  if (mkdir(buf, 0777) && errno != EEXIST) return -1;
+  return 0;
+}
+
+/* a positive finite number from a flag's value */
+int cli_flag_number(const char *flag, const char *text, double *out) {
+  char *end = NULL;
+  double v = strtod(text, &end);
+  if (end == text || *end || !isfinite(v) || v <= 0) {
+    fprintf(stderr, "roverlab: %s \"%s\": expected a positive number\n", flag, text);
+    return -1;
+  }
+  *out = v;
+  return 0;
+}
+
+const char *cli_plugin_builtin(void) {
+  struct stat st;
+  if (stat(ROVERLAB_PLUGINS_BUILD, &st) == 0) return ROVERLAB_PLUGINS_BUILD;
+  return ROVERLAB_PLUGINS_INSTALL;
+}
+
+int cli_flag_real(const char *cmd, const char *flag, const char *text, double *out) {
+  char *end = NULL;
+  double v = strtod(text, &end);
+  if (end == text || *end || !isfinite(v)) {
+    fprintf(stderr, "roverlab %s: %s \"%s\": expected a number\n", cmd, flag, text);
+    return -1;
+  }
+  *out = v;
+  return 0;
+}

@@ -1,0 +1,100 @@
+/* soils.c - loading a scenario's soils and their models. */
+#include "soils.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char *sim_soil_path(const char *assets_dir, const char *name, char *buf, size_t size) {
+  size_t n = strlen(name);
+  if (strchr(name, '/') || (n > 5 && strcmp(name + n - 5, ".json") == 0))
+    snprintf(buf, size, "%s", name);
+  else
+    snprintf(buf, size, "%s/soils/%s.json", assets_dir ? assets_dir : ".", name);
+  return buf;
+}
+
+static const char *const k_textbook_off[] = {"rebound", "slip_sinkage", "bulldozing", "grousers",
+                                             NULL};
+
+static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req, char *err,
+                    size_t err_size) {
+  for (int i = 0; i < set->n; i++)
+    if (strcmp(set->soil[i].name, name) == 0 || strcmp(set->soil[i].file, name) == 0) return i;
+  if (set->n >= TERRA_MAX_SOILS) {
+    snprintf(err, err_size, "soil \"%s\": more than %d soils in one terrain", name,
+             TERRA_MAX_SOILS);
+    return -1;
+  }
+  int i = set->n;
+  char path[600];
+  SimSoil *s = &set->soil[i];
+  if (sim_soil_load(sim_soil_path(req->assets_dir, name, path, sizeof path), s, err, err_size))
+    return -1;
+  const char *model = s->model;
+  if (req->model && *req->model && strcmp(s->model, "rigid") != 0) model = req->model;
+  if (terra_model_open(&set->model[i], model, req->plugin_dirs, err, err_size)) return -1;
+  set->n++;
+  TerraSoilEntry *e = &set->table.e[i];
+  memcpy(e->name, s->name, sizeof e->name);
+  e->name[sizeof e->name - 1] = 0;
+  e->model = set->model[i].m;
+  terra_model_param_defaults(e->model, e->param);
+  if (req->textbook)
+    for (int k = 0; k_textbook_off[k]; k++) {
+      int pi = terra_model_param_index(e->model, k_textbook_off[k]);
+      if (pi >= 0) e->param[pi] = 0;
+    }
+  /* overrides: soil parameters, then model parameters */
+  for (int k = 0; k < req->novr; k++) {
+    int rc = sim_soil_set(s, req->ovr[k].name, req->ovr[k].value, err, err_size);
+    if (rc < 0) return -1;
+    int pi = terra_model_param_index(e->model, req->ovr[k].name);
+    if (pi >= 0) {
+      const TerraParamInfo *p = &e->model->param[pi];
+      double v = req->ovr[k].value;
+      if (!(v >= p->lo && v <= p->hi)) {
+        snprintf(err, err_size, "soil model %s: --set %s=%g: expected %g to %g %s", e->model->name,
+                 p->name, v, p->lo, p->hi, p->unit);
+        return -1;
+      }
+      e->param[pi] = v;
+    }
+    if ((rc > 0 || pi >= 0) && req->used) req->used[k] = 1;
+  }
+  e->soil = s->soil;
+  set->table.n = set->n;
+  return i;
+}
+
+SimSoilSet *sim_soils_load(const SimScenario *sc, const SimSoilRequest *req, char *err,
+                           size_t err_size) {
+  SimSoilSet *set = calloc(1, sizeof *set);
+  if (!set) {
+    snprintf(err, err_size, "out of memory");
+    return NULL;
+  }
+  const char *base = req->soil && *req->soil ? req->soil : (sc ? sc->soil : "");
+  if (!*base) {
+    snprintf(err, err_size, "no soil: expected a soil name (--soil) or a scenario with one");
+    free(set);
+    return NULL;
+  }
+  set->table.berm_fraction = sc ? sc->berm_fraction : 0.2;
+  set->table.own_unloading = 0;
+  if (req->textbook) set->table.berm_fraction = 0;
+  if (add_soil(set, base, req, err, err_size) < 0) goto fail;
+  for (int p = 0; sc && p < sc->npatch; p++)
+    if (add_soil(set, sc->patch[p].soil, req, err, err_size) < 0) goto fail;
+  return set;
+fail:
+  sim_soils_free(set);
+  return NULL;
+}
+
+void sim_soils_free(SimSoilSet *set) {
+  if (!set) return;
+  for (int i = 0; i < TERRA_MAX_SOILS; i++)
+    if (set->model[i].dl) terra_model_close(&set->model[i]);
+  free(set);
+}

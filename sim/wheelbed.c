@@ -1,0 +1,168 @@
+/* wheelbed.c - the single-wheel test bed in ODE. */
+#include "wheelbed.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+#include "soil_contact.h"
+
+SimWheelBedSpec sim_wheelbed_defaults(void) {
+  SimWheelBedSpec s;
+  memset(&s, 0, sizeof s);
+  s.radius_m = 0.15;
+  s.width_m = 0.10;
+  s.load_N = 100;
+  s.nslice = 4;
+  s.rim_speed_m_s = 0.05;
+  s.duration_s = 20;
+  s.settle_fraction = 0.5;
+  s.dt_s = 0.005;
+  s.cell_m = 0.01;
+  s.gravity_m_s2 = 9.81;
+  return s;
+}
+
+static double now_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+int sim_wheelbed_run(const SimWheelBedSpec *sp, const SimSoilSet *soils, double slip,
+                     SimWheelBedPoint *out, char *err, size_t err_size) {
+  memset(out, 0, sizeof *out);
+  out->slip = slip;
+  if (!(slip > -0.9 && slip <= 1)) {
+    snprintf(err, err_size, "slip %g: expected a value in (-0.9, 1]", slip);
+    return -1;
+  }
+  if (!(sp->radius_m > 0 && sp->width_m > 0 && sp->load_N > 0 && sp->rim_speed_m_s > 0 &&
+        sp->duration_s > 0 && sp->dt_s > 0 && sp->dt_s <= 0.05 && sp->gravity_m_s2 > 0)) {
+    snprintf(err, err_size, "wheel test bed: radius, width, load, speed, duration, dt and "
+             "gravity must be positive (dt at most 0.05 s)");
+    return -1;
+  }
+  double wall0 = now_s();
+  /* the towing speed that imposes the slip: s = 1 - v/(r w) driving, (r w - v)/v skidding */
+  double rw = sp->rim_speed_m_s;
+  double v = slip >= 0 ? rw * (1 - slip) : rw / (1 + slip);
+  double omega = rw / sp->radius_m;
+  double travel = v * sp->duration_s;
+  double x0 = 0.5;
+  TerraGround flat = terra_ground_default();
+  char herr[256];
+  double len = x0 + travel + 4 * sp->radius_m + 0.5;
+  double wid = sp->width_m + 0.4;
+  TerraHeightfield *hf = terra_hf_create(&flat, 0.5 * len, 0, len, wid, sp->cell_m, 0, herr,
+                                         sizeof herr);
+  if (!hf) {
+    snprintf(err, err_size, "wheel test bed: %s", herr);
+    return -1;
+  }
+  dInitODE2(0);
+  dAllocateODEDataForThread(dAllocateMaskAll);
+  dRandSetSeed(0);
+  dWorldID world = dWorldCreate();
+  dJointGroupID group = dJointGroupCreate(0);
+  dWorldSetGravity(world, 0, 0, -sp->gravity_m_s2);
+  dWorldSetQuickStepNumIterations(world, 40);
+  dWorldSetAutoDisableFlag(world, 0);
+  /* wheel 20 % and carriage 80 % of the load's mass; a kinematic trolley tows the carriage */
+  double mtot = sp->load_N / sp->gravity_m_s2, r = sp->radius_m;
+  double z0 = r - 0.001;
+  dBodyID trolley = dBodyCreate(world);
+  dBodySetKinematic(trolley);
+  dBodySetPosition(trolley, x0, 0, z0);
+  dBodySetLinearVel(trolley, v, 0, 0);
+  dBodyID carriage = dBodyCreate(world);
+  dMass m;
+  dMassSetBoxTotal(&m, 0.8 * mtot, 0.2, 0.2, 0.2);
+  dBodySetMass(carriage, &m);
+  dBodySetPosition(carriage, x0, 0, z0);
+  dBodySetLinearVel(carriage, v, 0, 0);
+  dBodyID wheel = dBodyCreate(world);
+  dMassSetCylinderTotal(&m, 0.2 * mtot, 2, r, sp->width_m);
+  dBodySetMass(wheel, &m);
+  dBodySetPosition(wheel, x0, 0, z0);
+  dBodySetLinearVel(wheel, v, 0, 0);
+  dBodySetAngularVel(wheel, 0, omega, 0);
+  dJointID slider = dJointCreateSlider(world, 0);
+  dJointAttach(slider, carriage, trolley);
+  dJointSetSliderAxis(slider, 0, 0, 1);
+  dJointID hinge = dJointCreateHinge(world, 0);
+  dJointAttach(hinge, wheel, carriage);
+  dJointSetHingeAnchor(hinge, x0, 0, z0);
+  dJointSetHingeAxis(hinge, 0, 1, 0);
+  dJointSetHingeParam(hinge, dParamVel, omega);
+  dJointSetHingeParam(hinge, dParamFMax, 1e4);
+  dJointFeedback hfb, sfb;
+  dJointSetFeedback(hinge, &hfb);
+
+  TerraWheelIn in;
+  memset(&in, 0, sizeof in);
+  in.r_m = r;
+  in.b_m = sp->width_m;
+  in.nslice = sp->nslice;
+  in.grouser_count = sp->grouser_count;
+  in.grouser_height_m = sp->grouser_height_m;
+  in.gravity_m_s2 = sp->gravity_m_s2;
+  TerraWheelState st;
+  memset(&st, 0, sizeof st);
+  st.dir = 1;
+  TerraWheelOut wo;
+  const double axle[3] = {0, 1, 0};
+  long steps = (long)ceil(sp->duration_s / sp->dt_s);
+  long settle = (long)(sp->settle_fraction * steps);
+  double n = 0, sum_z = 0, sum_dp = 0, sum_t = 0, sum_fz = 0, sum_s = 0;
+  int rc = 0;
+  for (long i = 0; i < steps; i++) {
+    dJointGroupEmpty(group);
+    sim_soil_wheel_state(wheel, axle, &in);
+    terra_wheel_soil(hf, &soils->table, &in, &st, &wo);
+    dJointID sj = sim_soil_apply(world, group, wheel, &wo, sp->dt_s, sp->gravity_m_s2, &sfb);
+    dWorldQuickStep(world, sp->dt_s);
+    terra_wheel_deform(hf, &soils->table, &in, &st, &wo);
+    const dReal *p = dBodyGetPosition(wheel);
+    if (!isfinite(p[2]) || p[2] < -r || p[2] > 10 * r) {
+      snprintf(err, err_size, "wheel test bed: slip %g: the wheel's state went unstable at "
+               "t = %.3f s", slip, (i + 1) * sp->dt_s);
+      rc = -1;
+      break;
+    }
+    if (i < settle) continue;
+    double f[3];
+    sim_soil_force(&wo, sj, &sfb, f);
+    /* the motor's torque on the wheel about its axle balances the soil's at steady state */
+    double tq = hfb.t1[1];
+    sum_z += wo.sinkage_m;
+    sum_dp += f[0];
+    sum_fz += f[2];
+    sum_t += tq;
+    sum_s += wo.slip;
+    n++;
+  }
+  if (rc == 0 && n > 0) {
+    out->sinkage_m = sum_z / n;
+    out->drawbar_pull_N = sum_dp / n;
+    out->torque_Nm = sum_t / n;
+    out->fz_N = sum_fz / n;
+    out->slip_measured = sum_s / n;
+  }
+  out->warnings = st.warnings;
+  out->sim_s = steps * sp->dt_s;
+  TerraSteady ss;
+  if (terra_wheel_steady(&soils->table.e[0], &in, sp->load_N, slip, &ss) == 0) {
+    out->steady_ok = 1;
+    out->steady_sinkage_m = ss.sinkage_m;
+    out->steady_drawbar_pull_N = ss.drawbar_pull_N;
+    out->steady_torque_Nm = ss.torque_Nm;
+  }
+  dJointGroupDestroy(group);
+  dWorldDestroy(world);
+  dCloseODE();
+  terra_hf_free(hf);
+  out->wall_s = now_s() - wall0;
+  return rc;
+}

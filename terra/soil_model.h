@@ -1,0 +1,41 @@
+/* soil_model.h - the plugin host: finds soil-contact models by name, loads them with dlopen
+ * and checks their ABI. The interface a plugin implements is soil_plugin.h. */
+#ifndef ROVERLAB_TERRA_SOIL_MODEL_H
+#define ROVERLAB_TERRA_SOIL_MODEL_H
+#include <stddef.h>
+
+#include "soil_plugin.h"
+
+#define TERRA_MODEL_MAX_PARAM 16
+
+typedef struct TerraModel {
+  void *dl;                    /* dlopen handle */
+  const TerraSoilModel *m;     /* the model the plugin exports */
+  char path[512];              /* file it came from */
+} TerraModel;
+
+/* the folders to search: those of $ROVERLAB_PLUGIN_PATH (colon-separated) first, then
+ * `builtin` (may be NULL). Fills dirs (at most max-1 entries, NULL-terminated), pointing into
+ * buf. returns the number of folders. */
+int terra_model_search_path(const char *builtin, char *buf, size_t buf_size, const char **dirs,
+                            int max);
+
+/* opens "<dir>/<name>.so" from the first folder that has it. returns 0, or -1 with err
+ * naming what was tried and why it failed (missing, not a plugin, wrong ABI version, short
+ * struct, invalid parameter table). */
+int terra_model_open(TerraModel *tm, const char *name, const char *const *dirs, char *err,
+                     size_t err_size);
+void terra_model_close(TerraModel *tm);
+
+/* calls cb for every "*.so" in the folders (the first of each name wins), with the model or,
+ * when it cannot be loaded, NULL and the reason. Names come in sorted order per folder. */
+typedef void (*TerraModelListFn)(void *ud, const char *name, const char *path,
+                                 const TerraSoilModel *m, const char *error);
+int terra_model_list(const char *const *dirs, TerraModelListFn cb, void *ud);
+
+/* index of a model parameter by name, -1 if the model has none of that name */
+int terra_model_param_index(const TerraSoilModel *m, const char *name);
+/* the parameter defaults into values[0..nparam) */
+void terra_model_param_defaults(const TerraSoilModel *m, double *values);
+
+#endif

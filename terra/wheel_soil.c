@@ -1,0 +1,340 @@
+/* wheel_soil.c - slices, entry angles, slip, soil state, and the rut a wheel leaves. */
+#include "wheel_soil.h"
+
+#include <math.h>
+#include <string.h>
+
+#define V_DEAD 1e-3  /* [m/s] below this the travel sense keeps its last value */
+#define V_EPS 5e-3   /* [m/s] slip and slip angle are regularised below this speed */
+#define THETA_MAX (80.0 * M_PI / 180.0) /* entry angles beyond are a buried wheel */
+
+static double dot3(const double a[3], const double b[3]) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+static void cross3(const double a[3], const double b[3], double c[3]) {
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+static int normalize(double v[3]) {
+  double l = sqrt(dot3(v, v));
+  if (!(l > 1e-12)) return -1;
+  for (int k = 0; k < 3; k++) v[k] /= l;
+  return 0;
+}
+
+/* depth of the rim point at angle th below the terrain, along the normal (> 0: in the soil) */
+static double gap(const TerraHeightfield *hf, const double ck[3], const double n[3],
+                  const double d[3], double r, double th) {
+  double ct = cos(th), st = sin(th);
+  double p[3];
+  for (int k = 0; k < 3; k++) p[k] = ck[k] - r * ct * n[k] + r * st * d[k];
+  return (terra_hf_height(hf, p[0], p[1]) - p[2]) * n[2];
+}
+
+/* entry angle where the rim meets the surface ahead. The rim is compared with the terrain
+ * ahead of the nodes this wheel deforms (theta >= th_min); a shallower entry is found by
+ * extending the local surface, as z = gap(th) + r (1 - cos th) holds exactly on a plane. */
+static double entry_angle(const TerraHeightfield *hf, const double ck[3], const double n[3],
+                          const double d[3], double r, double th_min, double guess, int *buried) {
+  double th = guess > th_min ? guess : th_min, th1 = 0;
+  for (int it = 0; it < 4; it++) {
+    double z = gap(hf, ck, n, d, r, th) + r * (1 - cos(th));
+    if (!(z > 0)) return 0;
+    double cz = 1 - z / r;
+    if (cz < cos(THETA_MAX)) {
+      *buried = 1;
+      return THETA_MAX;
+    }
+    double next = acos(cz);
+    if (fabs(next - th1) < 1e-7) return next;
+    th1 = next;
+    th = th1 > th_min ? th1 : th_min;
+  }
+  return th1;
+}
+
+/* the normal of the surface the wheel is about to roll onto: fitted to the terrain ahead of
+ * it over its own length and width, so that neither its rut behind nor the grid's cell-scale
+ * roughness tilts the frame the stresses are computed in */
+static int surface_normal(const TerraHeightfield *hf, const TerraWheelIn *in,
+                          const TerraWheelState *st, double n[3]) {
+  double up[3] = {0, 0, 1}, fh[3];
+  cross3(in->axle, up, fh);
+  if (normalize(fh)) return -1;
+  double ah[3] = {-fh[1], fh[0], 0}; /* horizontal lateral: up x forward */
+  int dir = st->dir ? st->dir : (in->omega < 0 ? -1 : 1);
+  double r = in->r_m, hb = 0.5 * in->b_m > 2 * hf->cell_m ? 0.5 * in->b_m : 2 * hf->cell_m;
+  double px = in->c[0] + dir * 0.75 * r * fh[0], py = in->c[1] + dir * 0.75 * r * fh[1];
+  double e = 0.25 * r > 2 * hf->cell_m ? 0.25 * r : 2 * hf->cell_m;
+  double hf1 = terra_hf_height(hf, px + e * fh[0], py + e * fh[1]);
+  double hb1 = terra_hf_height(hf, px - e * fh[0], py - e * fh[1]);
+  double hl = terra_hf_height(hf, px + hb * ah[0], py + hb * ah[1]);
+  double hr = terra_hf_height(hf, px - hb * ah[0], py - hb * ah[1]);
+  double gx = (hf1 - hb1) / (2 * e), gy = (hl - hr) / (2 * hb); /* slopes along fh and ah */
+  for (int k = 0; k < 3; k++) n[k] = up[k] - gx * fh[k] - gy * ah[k];
+  return normalize(n);
+}
+
+void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
+                      const TerraWheelIn *in, TerraWheelState *st, TerraWheelOut *out) {
+  memset(out, 0, sizeof *out);
+  double r = in->r_m, b = in->b_m;
+  int ns = in->nslice < 1 ? 1 : (in->nslice > TERRA_MAX_SLICES ? TERRA_MAX_SLICES : in->nslice);
+  double a[3] = {in->axle[0], in->axle[1], in->axle[2]};
+  double n[3], f[3];
+  if (surface_normal(hf, in, st, n)) { /* axle vertical: the wheel lies flat, no rolling */
+    memset(st->active, 0, sizeof st->active);
+    return;
+  }
+  cross3(a, n, f);
+  if (normalize(f)) {
+    memset(st->active, 0, sizeof st->active);
+    return;
+  }
+  /* travel sense, with a dead band so a wheel at rest keeps its front */
+  double vf = dot3(in->v, f);
+  if (st->dir == 0) st->dir = in->omega < 0 ? -1 : 1;
+  if (vf > V_DEAD) st->dir = 1;
+  else if (vf < -V_DEAD) st->dir = -1;
+  int dir = st->dir;
+  double d[3] = {dir * f[0], dir * f[1], dir * f[2]}, ap[3];
+  cross3(n, d, ap);
+  memcpy(out->n, n, sizeof out->n);
+  memcpy(out->d, d, sizeof out->d);
+  memcpy(out->a, ap, sizeof out->a);
+
+  double travel = 0;
+  if (st->has_last) {
+    double dc[3] = {in->c[0] - st->last_c[0], in->c[1] - st->last_c[1], in->c[2] - st->last_c[2]};
+    travel = fabs(dot3(dc, d));
+  }
+  memcpy(st->last_c, in->c, sizeof st->last_c);
+  st->has_last = 1;
+
+  /* slip and slip angle in the front frame */
+  double vx = dot3(in->v, d), vy = dot3(in->v, ap);
+  double rw = r * dir * in->omega;
+  double den = fmax(fmax(fabs(rw), fabs(vx)), V_EPS);
+  double s = (rw - vx) / den;
+  if (s > 1) s = 1;
+  if (s < -1) s = -1;
+  double denx = fmax(fabs(vx), V_EPS);
+  double tb = vy / denx;
+  out->slip = s;
+  out->tan_beta = tb;
+
+  double ds = b / ns;
+  double th_min = asin(fmin(0.99, 1.5 * M_SQRT2 * hf->cell_m / r));
+  double T = 0, dT = 0, Fy = 0, dFy = 0, cap = 0, fz = 0, fx = 0, rs_sum = 0, kz = 0;
+  for (int k = 0; k < ns; k++) {
+    st->active[k] = 0;
+    double y = -0.5 * b + (k + 0.5) * ds;
+    double ck[3] = {in->c[0] + y * a[0], in->c[1] + y * a[1], in->c[2] + y * a[2]};
+    int sid = terra_hf_soil_at(hf, ck[0] - r * n[0], ck[1] - r * n[1], 0);
+    if (sid >= soils->n) sid = 0;
+    const TerraSoilEntry *se = &soils->e[sid];
+    int buried = 0;
+    double th1 = entry_angle(hf, ck, n, d, r, th_min, st->theta1[k], &buried);
+    st->theta1[k] = th1;
+    if (se->model->flags & TERRA_MODEL_RIGID) {
+      if (th1 > 0) out->rigid_slices++;
+      st->z_peak[k] = 0;
+      continue;
+    }
+    if (!(th1 > 0)) {
+      st->z_peak[k] = 0;
+      continue;
+    }
+    double zl = r * (1 - cos(th1));
+    /* this wheel's own unloading: the imprint it left is refreshed as it rolls on */
+    double L = r * th1 + hf->cell_m;
+    if (st->z_peak[k] > zl) st->z_peak[k] -= (st->z_peak[k] - zl) * fmin(1.0, travel / L);
+    if (zl > st->z_peak[k]) st->z_peak[k] = zl;
+    TerraSliceIn si;
+    memset(&si, 0, sizeof si);
+    si.struct_size = sizeof si;
+    si.r_m = r;
+    si.b_m = b;
+    si.ds_m = ds;
+    si.theta1_rad = th1;
+    si.slip = s;
+    si.tan_beta = tb;
+    si.gravity_m_s2 = in->gravity_m_s2;
+    si.unload_m = soils->own_unloading ? st->z_peak[k] - zl : 0;
+    /* the soil ahead, at the entry: what earlier passes left */
+    double xe = r * sin(th1) + hf->cell_m;
+    long node = terra_hf_node(hf, ck[0] + xe * d[0], ck[1] + xe * d[1]);
+    if (node >= 0 && hf->sink[node] > 0) {
+      si.pre_sink_m = hf->sink[node];
+      si.pre_zu_m = hf->zu[node];
+      si.pre_pu_Pa = hf->pu[node];
+    }
+    if (ns == 1) si.sidewall = tb >= 0 ? 1 : -1;
+    else if (k == ns - 1) si.sidewall = dir;
+    else if (k == 0) si.sidewall = -dir;
+    si.grouser_count = in->grouser_count;
+    si.grouser_height_m = in->grouser_height_m;
+    TerraSliceOut so;
+    int rc = se->model->slice(&se->soil, se->param, &si, &so);
+    if (rc || buried) out->degenerate++;
+    if (!(isfinite(so.fz_N) && isfinite(so.fx_N) && isfinite(so.fy_N) &&
+          isfinite(so.torque_Nm) && isfinite(so.dtorque_dslip) && isfinite(so.dfy_dtanbeta) &&
+          isfinite(so.shear_cap_N) && isfinite(so.rebound_m) && isfinite(so.sinkage_m))) {
+      out->degenerate++;
+      continue;
+    }
+    st->active[k] = 1;
+    st->rebound[k] = so.rebound_m;
+    st->sigma[k] = so.sigma_max_Pa;
+    out->soil_slices++;
+    fz += so.fz_N;
+    fx += so.fx_N;
+    /* support stiffness: W grows about as z^(n + 1/2) (Bekker's rigid wheel) */
+    if (so.fz_N > 0) kz += (se->soil.n + 0.5) * so.fz_N / fmax(zl, 1e-4);
+    Fy += so.fy_N;
+    dFy += so.dfy_dtanbeta;
+    T += so.torque_Nm;
+    dT += so.dtorque_dslip;
+    cap += so.shear_cap_N;
+    rs_sum += so.shear_radius_m > 0 ? so.shear_radius_m : r;
+    if (so.sinkage_m > out->sinkage_m) out->sinkage_m = so.sinkage_m;
+  }
+  st->warnings += out->degenerate;
+  if (!out->soil_slices) return;
+
+  double rs = rs_sum / out->soil_slices;
+  out->shear_radius_m = rs;
+  out->fz_N = fz;
+  out->fx_N = fx;
+  out->fy_N = Fy;
+  out->torque_Nm = T;
+  for (int k = 0; k < 3; k++) out->point[k] = in->c[k] - rs * n[k];
+  /* the shear: the soil's torque T acts as a force T/rs at the rim; the slip velocity enters
+   * s through u / den, so dF/du = (dT/ds) / (rs den) */
+  out->shear_N = T / rs;
+  out->shear_c = fmax(dT / (rs * den), 1.0);
+  out->shear_u0 = rs * dir * in->omega - vx;
+  out->shear_cap_N = fmax(cap, fabs(out->shear_N));
+  out->lat_N = Fy;
+  out->lat_c = fmax(-dFy / denx, 1.0);
+  out->lat_v0 = vy;
+  out->lat_cap_N = fmax(cap, fabs(Fy));
+  out->normal_k = kz > 1.0 ? kz : 1.0;
+  /* what remains at the centre: the horizontal balance of normal stress and the part of the
+   * shear the rim force does not carry */
+  double rest = fx - out->shear_N;
+  for (int k = 0; k < 3; k++) out->f_centre[k] = rest * d[k];
+}
+
+/* adds a volume of soil at the node nearest (x, y), or counts it lost off the grid */
+static void deposit(TerraHeightfield *hf, double x, double y, double vol) {
+  long k = terra_hf_node(hf, x, y);
+  if (k < 0) {
+    hf->lost_m3 += vol;
+    return;
+  }
+  double dh = vol / (hf->cell_m * hf->cell_m);
+  hf->h[k] += (float)dh;
+  hf->sink[k] -= (float)dh;
+}
+
+void terra_wheel_deform(TerraHeightfield *hf, const TerraSoilTable *soils,
+                        const TerraWheelIn *in, const TerraWheelState *st,
+                        const TerraWheelOut *out) {
+  if (!out->soil_slices) return;
+  double r = in->r_m, b = in->b_m, cell = hf->cell_m;
+  int ns = in->nslice < 1 ? 1 : (in->nslice > TERRA_MAX_SLICES ? TERRA_MAX_SLICES : in->nslice);
+  double ds = b / ns;
+  const double *n = out->n, *d = out->d, *a = in->axle;
+  double th_back = 0;
+  for (int k = 0; k < ns; k++)
+    if (st->active[k] && st->theta1[k] > th_back) th_back = st->theta1[k];
+  /* the nodes behind the lowest point, down to where the rim leaves the rut floor */
+  double back = r * sin(th_back) + cell;
+  double cx = in->c[0] - r * n[0], cy = in->c[1] - r * n[1];
+  double ext = back + 0.5 * b + cell;
+  int i0 = (int)floor((cx - ext - hf->x0) / cell), i1 = (int)ceil((cx + ext - hf->x0) / cell);
+  int j0 = (int)floor((cy - ext - hf->y0) / cell), j1 = (int)ceil((cy + ext - hf->y0) / cell);
+  if (i0 < 0) i0 = 0;
+  if (j0 < 0) j0 = 0;
+  if (i1 > hf->nx - 1) i1 = hf->nx - 1;
+  if (j1 > hf->ny - 1) j1 = hf->ny - 1;
+  double area = cell * cell, nz = n[2] > 0.2 ? n[2] : 0.2;
+  double berm = soils->berm_fraction;
+  for (int j = j0; j <= j1; j++) {
+    for (int i = i0; i <= i1; i++) {
+      size_t node = (size_t)j * hf->nx + i;
+      double q[3] = {hf->x0 + i * cell, hf->y0 + j * cell, hf->h[node]};
+      double rel[3] = {q[0] - in->c[0], q[1] - in->c[1], q[2] - in->c[2]};
+      double xi = dot3(rel, d), eta = dot3(rel, a), zeta = dot3(rel, n);
+      if (xi > 0 || xi < -back || fabs(eta) >= 0.5 * b || xi <= -r) continue;
+      int k = (int)((eta + 0.5 * b) / ds);
+      if (k < 0 || k >= ns || !st->active[k]) continue;
+      int sid = hf->soil[node] < soils->n ? hf->soil[node] : 0;
+      if (soils->e[sid].model->flags & TERRA_MODEL_RIGID) continue;
+      double target = -sqrt(r * r - xi * xi) + st->rebound[k];
+      if (zeta <= target) continue;
+      double dz = (zeta - target) / nz; /* lowering along the world vertical */
+      hf->h[node] -= (float)dz;
+      hf->sink[node] += (float)dz;
+      double zu = hf->sink[node] + st->rebound[k];
+      if (zu > hf->zu[node]) hf->zu[node] = (float)zu;
+      if (st->sigma[k] > hf->pu[node]) hf->pu[node] = (float)st->sigma[k];
+      /* the displaced soil: part ahead of the slice's entry, the rest to both rims */
+      double vol = dz * area;
+      double bx = in->c[0] + (r * sin(st->theta1[k]) + 1.5 * cell) * d[0] + eta * a[0];
+      double by = in->c[1] + (r * sin(st->theta1[k]) + 1.5 * cell) * d[1] + eta * a[1];
+      deposit(hf, bx - r * n[0], by - r * n[1], berm * vol);
+      for (int side = -1; side <= 1; side += 2) {
+        for (int ring = 1; ring <= 2; ring++) {
+          double off = side * (0.5 * b + ring * cell);
+          double rx = q[0] + (off - eta) * a[0], ry = q[1] + (off - eta) * a[1];
+          deposit(hf, rx, ry, 0.25 * (1 - berm) * vol);
+        }
+      }
+    }
+  }
+}
+
+/* resultants of all slices at one entry angle on flat virgin soil */
+static void steady_sum(const TerraSoilEntry *e, const TerraWheelIn *in, double th1, double slip,
+                       TerraSteady *out) {
+  int ns = in->nslice < 1 ? 1 : (in->nslice > TERRA_MAX_SLICES ? TERRA_MAX_SLICES : in->nslice);
+  TerraSliceIn si;
+  memset(&si, 0, sizeof si);
+  si.struct_size = sizeof si;
+  si.r_m = in->r_m;
+  si.b_m = in->b_m;
+  si.ds_m = in->b_m / ns;
+  si.theta1_rad = th1;
+  si.slip = slip;
+  si.gravity_m_s2 = in->gravity_m_s2;
+  si.grouser_count = in->grouser_count;
+  si.grouser_height_m = in->grouser_height_m;
+  memset(out, 0, sizeof *out);
+  out->theta1_rad = th1;
+  for (int k = 0; k < ns; k++) {
+    TerraSliceOut so;
+    e->model->slice(&e->soil, e->param, &si, &so);
+    out->fz_N += so.fz_N;
+    out->drawbar_pull_N += so.fx_N;
+    out->torque_Nm += so.torque_Nm;
+    if (so.sinkage_m > out->sinkage_m) out->sinkage_m = so.sinkage_m;
+  }
+}
+
+int terra_wheel_steady(const TerraSoilEntry *e, const TerraWheelIn *in, double load_N,
+                       double slip, TerraSteady *out) {
+  double lo = 0, hi = 0.5 * M_PI;
+  steady_sum(e, in, hi, slip, out);
+  if (!(out->fz_N >= load_N)) return -1;
+  for (int it = 0; it < 100 && hi - lo > 1e-12; it++) {
+    double mid = 0.5 * (lo + hi);
+    steady_sum(e, in, mid, slip, out);
+    if (out->fz_N < load_N) lo = mid;
+    else hi = mid;
+  }
+  steady_sum(e, in, 0.5 * (lo + hi), slip, out);
+  return 0;
+}

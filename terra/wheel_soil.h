@@ -1,0 +1,101 @@
+/* wheel_soil.h - the wheel-soil contact core: a wheel cut into lateral slices over the
+ * heightfield. Per slice it finds the entry angle from the terrain profile ahead of the wheel,
+ * the slip and slip angle from the wheel's motion in the local terrain frame and the soil's
+ * state from earlier passes, and asks the slice's soil model for stresses and resultants. The
+ * sum comes back split for a semi-implicit multibody step: the shear (stiff in the slip
+ * velocity) as a force at the rim with its derivative, the rest as a force at the centre.
+ * After the step, terra_wheel_deform presses the rut and moves the displaced soil.
+ * terra knows no rover: wheel states in, forces out. */
+#ifndef ROVERLAB_TERRA_WHEEL_SOIL_H
+#define ROVERLAB_TERRA_WHEEL_SOIL_H
+#include "heightfield.h"
+#include "soil_model.h"
+
+#define TERRA_MAX_SLICES 32
+
+/* the soils a terrain's ids refer to, with their models and model parameters */
+typedef struct TerraSoilEntry {
+  char name[64];
+  TerraSoil soil;
+  const TerraSoilModel *model;
+  double param[TERRA_MODEL_MAX_PARAM];
+} TerraSoilEntry;
+
+typedef struct TerraSoilTable {
+  int n;
+  TerraSoilEntry e[TERRA_MAX_SOILS];
+  double berm_fraction;   /* share of the displaced soil pushed ahead of the wheel; the rest
+                             goes to the rims of the rut */
+  int own_unloading;      /* a wheel that rises in its own imprint unloads elastically */
+} TerraSoilTable;
+
+typedef struct TerraWheelIn {
+  double c[3];            /* wheel centre, world [m] */
+  double axle[3];         /* unit axle: positive omega about it rolls the wheel forward */
+  double v[3];            /* centre velocity [m/s] */
+  double omega;           /* absolute angular rate about the axle [rad/s] */
+  double r_m, b_m;        /* radius, width */
+  int nslice;             /* lateral slices, 1..TERRA_MAX_SLICES */
+  int grouser_count;
+  double grouser_height_m;
+  double gravity_m_s2;
+} TerraWheelIn;
+
+/* what a wheel carries from step to step */
+typedef struct TerraWheelState {
+  int dir;                              /* travel sense along the heading: +1 / -1 */
+  int has_last;
+  double last_c[3];
+  double z_peak[TERRA_MAX_SLICES];      /* deepest local sinkage in this contact [m] */
+  double theta1[TERRA_MAX_SLICES];
+  int active[TERRA_MAX_SLICES];         /* slice in soil contact this step */
+  double rebound[TERRA_MAX_SLICES];     /* [m] */
+  double sigma[TERRA_MAX_SLICES];       /* peak stress [Pa] */
+  long warnings;                        /* degenerate slices so far */
+} TerraWheelState;
+
+typedef struct TerraWheelOut {
+  int soil_slices;        /* slices touching soft soil */
+  int rigid_slices;       /* slices over rigid soil (the multibody contact's job) */
+  double n[3];            /* terrain normal under the wheel */
+  double d[3];            /* travel direction in the terrain plane */
+  double a[3];            /* lateral, n x d */
+  double point[3];        /* where the shear acts: the rim below the centre */
+  double f_centre[3];     /* force at the centre, world, besides support and shear [N] */
+  /* the shear along d at `point`, linearised in the slip velocity u = r_s w - v.d:
+   * F(u) = shear_N + shear_c (u - shear_u0), |F| <= shear_cap_N */
+  double shear_N, shear_c, shear_u0, shear_cap_N;
+  /* the lateral force along a, linearised in v.a: F = lat_N - lat_c (v.a - lat_v0) */
+  double lat_N, lat_c, lat_v0, lat_cap_N;
+  /* the support along n, linearised in the sinkage: F(z) = fz_N + normal_k (z - z_now) */
+  double normal_k;          /* [N/m] */
+  double shear_radius_m;
+  double fz_N, fx_N, fy_N;  /* totals in the terrain frame (x = d, y = a, z = n) */
+  double torque_Nm;         /* soil torque resisting the rotation */
+  double sinkage_m;         /* largest slice sinkage below the virgin surface */
+  double slip, tan_beta;
+  int degenerate;           /* slices flagged degenerate this step */
+} TerraWheelOut;
+
+/* the contact of one wheel this step; updates st. Never produces NaN: a non-finite slice
+ * result is dropped and counted in degenerate. */
+void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
+                      const TerraWheelIn *in, TerraWheelState *st, TerraWheelOut *out);
+
+/* after the step: lower the nodes behind each slice's lowest point to the rim plus the
+ * elastic rebound, record their loading, move the displaced volume to the rims and berm. */
+void terra_wheel_deform(TerraHeightfield *hf, const TerraSoilTable *soils,
+                        const TerraWheelIn *in, const TerraWheelState *st,
+                        const TerraWheelOut *out);
+
+/* the quasi-static steady state of a wheel on flat virgin soil under vertical load W at slip
+ * s (no slip angle, no unloading): the entry angle that carries W, found by bisection, and the
+ * resultants there. Every slice sees the same soil `e`. returns 0, -1 when the soil cannot
+ * carry W before the wheel is buried to its axle. */
+typedef struct TerraSteady {
+  double theta1_rad, sinkage_m, fz_N, drawbar_pull_N, torque_Nm;
+} TerraSteady;
+int terra_wheel_steady(const TerraSoilEntry *e, const TerraWheelIn *in, double load_N,
+                       double slip, TerraSteady *out);
+
+#endif

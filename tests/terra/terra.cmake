@@ -1,0 +1,33 @@
+# terra.cmake - soil-contact models and their plugin host (plugins/, terra/soil_model.c).
+# Included from tests/CMakeLists.txt. The tests load the built plugins from
+# ROVERLAB_PLUGINS_BUILD, so each depends on the plugin targets.
+set(ROVERLAB_TEST_PLUGINS rigid bekker_wong bekker_closed)
+
+# REFERENCES.md Part C through the plugins' own code
+roverlab_test(test_partc ${CMAKE_CURRENT_SOURCE_DIR}/terra/test_partc.c)
+add_dependencies(test_partc ${ROVERLAB_TEST_PLUGINS})
+add_test(NAME terra_partc_bekker_wong COMMAND test_partc)
+set_tests_properties(terra_partc_bekker_wong PROPERTIES LABELS terra)
+
+# a plugin of the next ABI version, in a folder of its own (never the normal plugin folder)
+set(ROVERLAB_BAD_PLUGINS ${CMAKE_CURRENT_BINARY_DIR}/bad_plugins)
+add_library(roverlab_bad_abi_plugin MODULE ${CMAKE_CURRENT_SOURCE_DIR}/terra/bad_abi_plugin.c)
+set_target_properties(roverlab_bad_abi_plugin PROPERTIES PREFIX "" OUTPUT_NAME bad_abi
+  LIBRARY_OUTPUT_DIRECTORY ${ROVERLAB_BAD_PLUGINS})
+target_include_directories(roverlab_bad_abi_plugin PRIVATE ${CMAKE_SOURCE_DIR}/terra)
+target_compile_options(roverlab_bad_abi_plugin PRIVATE ${ROVERLAB_WARNINGS})
+
+# the host: names, flags, parameters, refusals, listing, ROVERLAB_PLUGIN_PATH
+roverlab_test(test_plugin_host ${CMAKE_CURRENT_SOURCE_DIR}/terra/test_plugin_host.c)
+target_compile_definitions(test_plugin_host PRIVATE ROVERLAB_BAD_PLUGINS="${ROVERLAB_BAD_PLUGINS}")
+add_dependencies(test_plugin_host ${ROVERLAB_TEST_PLUGINS} roverlab_bad_abi_plugin)
+add_test(NAME terra_plugin_host COMMAND test_plugin_host)
+set_tests_properties(terra_plugin_host PROPERTIES LABELS terra)
+
+# a plugin built outside the tree against soil_plugin.h alone, loaded through
+# ROVERLAB_PLUGIN_PATH (tests/terra/outoftree/build_and_load.sh)
+add_test(NAME terra_plugin_out_of_tree
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/terra/outoftree/build_and_load.sh
+          ${CMAKE_C_COMPILER} ${CMAKE_SOURCE_DIR}/terra $<TARGET_FILE:test_plugin_host>
+          ${CMAKE_CURRENT_BINARY_DIR}/plugin_out_of_tree)
+set_tests_properties(terra_plugin_out_of_tree PROPERTIES LABELS terra TIMEOUT 120)

@@ -1,0 +1,351 @@
+/* test_plugin_host.c - the soil-model plugin host (terra/soil_model.c): the built-in plugins
+ * load with their names, flags and parameter tables; a plugin of another ABI version is
+ * refused with a message naming the versions; a missing name lists the folders searched;
+ * terra_model_list reports every plugin; ROVERLAB_PLUGIN_PATH is searched before the built-in
+ * folder.
+ *
+ *   test_plugin_host                 the checks above
+ *   test_plugin_host --out-of-tree   loads "scaled_bekker" from $ROVERLAB_PLUGIN_PATH (built
+ *                                    by tests/terra/outoftree/build_and_load.sh) and
+ *                                    evaluates a slice */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "ensure.h"
+#include "soil_model.h"
+
+#ifndef ROVERLAB_BAD_PLUGINS
+#error "ROVERLAB_BAD_PLUGINS: the folder holding bad_abi.so (tests/terra/terra.cmake)"
+#endif
+
+static int contains(const char *s, const char *part) { return strstr(s, part) != NULL; }
+
+static int ends_with(const char *s, const char *tail) {
+  size_t ls = strlen(s), lt = strlen(tail);
+  return ls >= lt && strcmp(s + ls - lt, tail) == 0;
+}
+
+static TerraSoil lete_sand(void) {
+  TerraSoil s;
+  memset(&s, 0, sizeof s);
+  s.struct_size = sizeof s;
+  s.n = 0.79;
+  s.kc = 102e3;
+  s.kphi = 5301e3;
+  s.c_Pa = 1300;
+  s.phi_rad = 31.1 * M_PI / 180;
+  s.K_m = s.Ky_m = 0.012;
+  s.a0 = 0.43;
+  s.a1 = 0.32;
+  s.rho_kg_m3 = 1600;
+  s.mu = 0.6;
+  return s;
+}
+
+static TerraSliceIn slice_in(double th1, double slip, double tan_beta) {
+  TerraSliceIn in;
+  memset(&in, 0, sizeof in);
+  in.struct_size = sizeof in;
+  in.r_m = 0.15;
+  in.b_m = 0.10;
+  in.ds_m = 0.10;
+  in.theta1_rad = th1;
+  in.slip = slip;
+  in.tan_beta = tan_beta;
+  in.gravity_m_s2 = 9.81;
+  return in;
+}
+
+/* ---- (a) the built-in plugins -------------------------------------------------------------- */
+static void check_builtin(void) {
+  const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
+  char err[1024] = "";
+  TerraModel tm;
+
+  ENSURE(terra_model_open(&tm, "rigid", dirs, err, sizeof err) == 0);
+  if (tm.m) {
+    printf("rigid: %s (%s), flags %u, %d parameters\n", tm.path, tm.m->summary,
+           (unsigned)tm.m->flags, (int)tm.m->nparam);
+    ENSURE(strcmp(tm.m->name, "rigid") == 0 && ends_with(tm.path, "/rigid.so"));
+    ENSURE(tm.m->abi_version == TERRA_SOIL_ABI_VERSION);
+    ENSURE(tm.m->struct_size == sizeof(TerraSoilModel));
+    ENSURE(tm.m->flags & TERRA_MODEL_RIGID);
+    ENSURE(tm.m->slice == NULL && tm.m->nparam == 0);
+    terra_model_close(&tm);
+    ENSURE(tm.dl == NULL && tm.m == NULL);
+  } else {
+    fprintf(stderr, "%s\n", err);
+  }
+
+  ENSURE(terra_model_open(&tm, "bekker_wong", dirs, err, sizeof err) == 0);
+  if (tm.m) {
+    const TerraSoilModel *m = tm.m;
+    printf("bekker_wong: %s, flags %u, %d parameters:", tm.path, (unsigned)m->flags,
+           (int)m->nparam);
+    for (int i = 0; i < m->nparam; i++)
+      printf(" %s=%g [%g, %g]", m->param[i].name, m->param[i].dflt, m->param[i].lo,
+             m->param[i].hi);
+    printf("\n");
+    ENSURE(strcmp(m->name, "bekker_wong") == 0 && ends_with(tm.path, "/bekker_wong.so"));
+    ENSURE(m->abi_version == TERRA_SOIL_ABI_VERSION);
+    ENSURE(!(m->flags & TERRA_MODEL_RIGID) && m->slice != NULL);
+    const char *names[] = {"quad_points", "rebound", "slip_sinkage", "bulldozing", "grousers"};
+    const double dflt[] = {8, 1, 1, 1, 1};
+    ENSURE(m->nparam == 6);
+    for (int i = 0; i < 5 && i < m->nparam; i++) {
+      ENSURE(strcmp(m->param[i].name, names[i]) == 0);
+      ENSURE(terra_model_param_index(m, names[i]) == i);
+      ENSURE(m->param[i].dflt == dflt[i]);
+      ENSURE(m->param[i].unit && m->param[i].doc && *m->param[i].doc);
+    }
+    ENSURE(terra_model_param_index(m, "no_such_parameter") == -1);
+    double v[TERRA_MODEL_MAX_PARAM];
+    terra_model_param_defaults(m, v);
+    ENSURE(v[0] == 8 && v[4] == 1);
+    /* it computes: a whole LETE wheel at theta1 0.2 rad carries a load and shears at s 0.2 */
+    TerraSoil soil = lete_sand();
+    TerraSliceIn in = slice_in(0.2, 0.2, 0);
+    TerraSliceOut out;
+    ENSURE(m->slice(&soil, v, &in, &out) == 0);
+    printf("  slice at theta1 0.2 rad, s 0.2: fz %.2f N, fx %.2f N, torque %.3f N m\n", out.fz_N,
+           out.fx_N, out.torque_Nm);
+    ENSURE(out.fz_N > 0 && out.torque_Nm > 0);
+    terra_model_close(&tm);
+  } else {
+    fprintf(stderr, "%s\n", err);
+  }
+
+  ENSURE(terra_model_open(&tm, "bekker_closed", dirs, err, sizeof err) == 0);
+  if (tm.m) {
+    printf("bekker_closed: %s (%s), flags %u, %d parameters\n", tm.path, tm.m->summary,
+           (unsigned)tm.m->flags, (int)tm.m->nparam);
+    ENSURE(strcmp(tm.m->name, "bekker_closed") == 0 && ends_with(tm.path, "/bekker_closed.so"));
+    ENSURE(tm.m->abi_version == TERRA_SOIL_ABI_VERSION);
+    ENSURE(!(tm.m->flags & TERRA_MODEL_RIGID) && tm.m->slice != NULL);
+    ENSURE(tm.m->nparam == 0 && tm.m->summary && *tm.m->summary);
+    terra_model_close(&tm);
+  } else {
+    fprintf(stderr, "%s\n", err);
+  }
+}
+
+/* ---- (b) a plugin of the next ABI version is refused --------------------------------------- */
+static void check_bad_abi(void) {
+  const char *dirs[] = {ROVERLAB_BAD_PLUGINS, NULL};
+  char err[1024] = "", want[128];
+  TerraModel tm;
+  ENSURE(terra_model_open(&tm, "bad_abi", dirs, err, sizeof err) == -1);
+  printf("bad_abi: %s\n", err);
+  ENSURE(tm.dl == NULL && tm.m == NULL);
+  snprintf(want, sizeof want, "ABI version %u", TERRA_SOIL_ABI_VERSION + 1u);
+  ENSURE(contains(err, want));
+  snprintf(want, sizeof want, "speaks version %u", TERRA_SOIL_ABI_VERSION);
+  ENSURE(contains(err, want));
+  ENSURE(contains(err, "refused") && contains(err, "/bad_abi.so"));
+  /* the fixture stays out of the normal plugin folder */
+  const char *normal[] = {ROVERLAB_PLUGINS_BUILD, NULL};
+  ENSURE(terra_model_open(&tm, "bad_abi", normal, err, sizeof err) == -1);
+  ENSURE(contains(err, "searched"));
+}
+
+/* ---- (c) a missing name lists the folders searched ----------------------------------------- */
+static void check_missing(void) {
+  const char *dirs[] = {ROVERLAB_BAD_PLUGINS, ROVERLAB_PLUGINS_BUILD, NULL};
+  char err[2048] = "";
+  TerraModel tm;
+  ENSURE(terra_model_open(&tm, "no_such_model", dirs, err, sizeof err) == -1);
+  printf("missing: %s\n", err);
+  ENSURE(contains(err, "no_such_model.so") && contains(err, "searched"));
+  ENSURE(contains(err, ROVERLAB_BAD_PLUGINS) && contains(err, ROVERLAB_PLUGINS_BUILD));
+  ENSURE(contains(err, "ROVERLAB_PLUGIN_PATH"));
+  /* a path is not a name */
+  ENSURE(terra_model_open(&tm, "../plugins/rigid", dirs, err, sizeof err) == -1);
+  printf("a path for a name: %s\n", err);
+  ENSURE(contains(err, "expected a plugin name"));
+  const char *none[] = {NULL};
+  ENSURE(terra_model_open(&tm, "rigid", none, err, sizeof err) == -1);
+  ENSURE(contains(err, "searched: none"));
+}
+
+/* ---- (d) terra_model_list ------------------------------------------------------------------ */
+typedef struct Listing {
+  int n, ok_rigid, ok_bw, ok_bc, bad_abi_refused, unsorted;
+  char last_dir[600], last_name[80];
+} Listing;
+
+static void on_plugin(void *ud, const char *name, const char *path, const TerraSoilModel *m,
+                      const char *error) {
+  Listing *l = ud;
+  l->n++;
+  printf("  %-14s %s: %s\n", name, path, m ? m->summary : error);
+  /* names come sorted within each folder */
+  size_t dl = strlen(path) - strlen(name) - 4; /* "<dir>/<name>.so" */
+  if (strncmp(l->last_dir, path, dl) == 0 && strlen(l->last_dir) == dl &&
+      strcmp(l->last_name, name) >= 0)
+    l->unsorted++;
+  snprintf(l->last_dir, sizeof l->last_dir, "%.*s", (int)dl, path);
+  snprintf(l->last_name, sizeof l->last_name, "%s", name);
+  if (m && strcmp(name, "rigid") == 0) l->ok_rigid = (m->flags & TERRA_MODEL_RIGID) != 0;
+  if (m && strcmp(name, "bekker_wong") == 0) l->ok_bw = m->nparam == 6;
+  if (m && strcmp(name, "bekker_closed") == 0) l->ok_bc = m->nparam == 0;
+  if (strcmp(name, "bad_abi") == 0) l->bad_abi_refused = !m && error && contains(error, "ABI");
+}
+
+static void check_list(void) {
+  const char *dirs[] = {ROVERLAB_BAD_PLUGINS, ROVERLAB_PLUGINS_BUILD, NULL};
+  Listing l;
+  memset(&l, 0, sizeof l);
+  printf("terra_model_list:\n");
+  int n = terra_model_list(dirs, on_plugin, &l);
+  printf("  %d plugins\n", n);
+  ENSURE(n == l.n && n >= 4);
+  ENSURE(l.ok_rigid && l.ok_bw && l.ok_bc && l.bad_abi_refused);
+  ENSURE(l.unsorted == 0);
+}
+
+/* ---- (e) ROVERLAB_PLUGIN_PATH comes first -------------------------------------------------- */
+static void check_env_first(void) {
+  const char *old = getenv("ROVERLAB_PLUGIN_PATH");
+  char saved[1024] = "";
+  if (old) snprintf(saved, sizeof saved, "%s", old);
+
+  /* a folder holding "rigid.so" that is really bekker_closed: found first, it must be the one
+   * opened (and refused for calling itself by another name) */
+  char tmp[] = "/tmp/roverlab-plugin-path.XXXXXX";
+  ENSURE(mkdtemp(tmp) != NULL);
+  char link_path[600];
+  snprintf(link_path, sizeof link_path, "%s/rigid.so", tmp);
+  ENSURE(symlink(ROVERLAB_PLUGINS_BUILD "/bekker_closed.so", link_path) == 0);
+
+  char env[1400];
+  snprintf(env, sizeof env, "%s::%s", tmp, ROVERLAB_BAD_PLUGINS); /* an empty entry is skipped */
+  setenv("ROVERLAB_PLUGIN_PATH", env, 1);
+  char buf[2048];
+  const char *dirs[8];
+  int n = terra_model_search_path(ROVERLAB_PLUGINS_BUILD, buf, sizeof buf, dirs, 8);
+  printf("ROVERLAB_PLUGIN_PATH=%s: %d folders:", env, n);
+  for (int i = 0; i < n; i++) printf(" %s", dirs[i]);
+  printf("\n");
+  ENSURE(n == 3);
+  if (n == 3) {
+    ENSURE(strcmp(dirs[0], tmp) == 0);
+    ENSURE(strcmp(dirs[1], ROVERLAB_BAD_PLUGINS) == 0);
+    ENSURE(strcmp(dirs[2], ROVERLAB_PLUGINS_BUILD) == 0);
+    ENSURE(dirs[3] == NULL);
+
+    char err[1024] = "";
+    TerraModel tm;
+    ENSURE(terra_model_open(&tm, "rigid", dirs, err, sizeof err) == -1);
+    printf("rigid through the path: %s\n", err);
+    ENSURE(contains(err, link_path) && contains(err, "calls itself \"bekker_closed\""));
+    ENSURE(terra_model_open(&tm, "bad_abi", dirs, err, sizeof err) == -1);
+    ENSURE(contains(err, ROVERLAB_BAD_PLUGINS "/bad_abi.so") && contains(err, "ABI version"));
+    ENSURE(terra_model_open(&tm, "bekker_wong", dirs, err, sizeof err) == 0);
+    if (tm.m) {
+      printf("bekker_wong through the path: %s\n", tm.path);
+      ENSURE(strcmp(tm.path, ROVERLAB_PLUGINS_BUILD "/bekker_wong.so") == 0);
+      terra_model_close(&tm);
+    }
+  }
+
+  /* without it only the built-in folder is left */
+  unsetenv("ROVERLAB_PLUGIN_PATH");
+  n = terra_model_search_path(ROVERLAB_PLUGINS_BUILD, buf, sizeof buf, dirs, 8);
+  ENSURE(n == 1 && strcmp(dirs[0], ROVERLAB_PLUGINS_BUILD) == 0 && dirs[1] == NULL);
+  /* and no built-in folder at all: an empty list */
+  n = terra_model_search_path(NULL, buf, sizeof buf, dirs, 8);
+  ENSURE(n == 0 && dirs[0] == NULL);
+
+  unlink(link_path);
+  rmdir(tmp);
+  if (old) setenv("ROVERLAB_PLUGIN_PATH", saved, 1);
+}
+
+/* ---- the out-of-tree plugin ---------------------------------------------------------------- */
+static int out_of_tree(void) {
+  const char *env = getenv("ROVERLAB_PLUGIN_PATH");
+  if (!env || !*env) {
+    fprintf(stderr, "--out-of-tree: expected ROVERLAB_PLUGIN_PATH to name the folder holding "
+            "scaled_bekker.so\n");
+    return EXIT_FAILURE;
+  }
+  char first[600];
+  snprintf(first, sizeof first, "%.*s", (int)strcspn(env, ":"), env);
+  char buf[2048], err[1024] = "";
+  const char *dirs[8];
+  terra_model_search_path(ROVERLAB_PLUGINS_BUILD, buf, sizeof buf, dirs, 8);
+  TerraModel sb, bw;
+  if (terra_model_open(&sb, "scaled_bekker", dirs, err, sizeof err)) {
+    fprintf(stderr, "%s\n", err);
+    return EXIT_FAILURE;
+  }
+  const TerraSoilModel *m = sb.m;
+  printf("scaled_bekker: %s (%s), %d parameter(s)\n", sb.path, m->summary, (int)m->nparam);
+  char want[700];
+  snprintf(want, sizeof want, "%s/scaled_bekker.so", first);
+  ENSURE(strcmp(sb.path, want) == 0);
+  ENSURE(m->abi_version == TERRA_SOIL_ABI_VERSION && m->slice != NULL);
+  ENSURE(m->nparam == 1 && terra_model_param_index(m, "scale") == 0);
+
+  /* a whole wheel at theta1 0.2 rad on LETE sand, scale 1 and 2 */
+  TerraSoil soil = lete_sand();
+  TerraSliceIn in = slice_in(0.2, 0.3, 0.2);
+  double p1[1], p2[1] = {2};
+  terra_model_param_defaults(m, p1);
+  TerraSliceOut o1, o2;
+  ENSURE(m->slice(&soil, p1, &in, &o1) == 0);
+  ENSURE(m->slice(&soil, p2, &in, &o2) == 0);
+  printf("slice at theta1 0.2 rad, s 0.3, tan beta 0.2: fz %.3f N (scale 2: %.3f N), fx %.3f N, "
+         "fy %.3f N, torque %.4f N m, sinkage %.3f mm\n", o1.fz_N, o2.fz_N, o1.fx_N, o1.fy_N,
+         o1.torque_Nm, 1e3 * o1.sinkage_m);
+  double k = soil.kc / in.b_m + soil.kphi;
+  double fz = k * in.ds_m * in.r_m * in.r_m * (0.2 - sin(0.2) * cos(0.2)) / 2;
+  ENSURE_NEAR(o1.fz_N, fz, 1e-9 * fz);      /* its own closed form, to rounding */
+  ENSURE_NEAR(o2.fz_N, 2 * o1.fz_N, 1e-9 * fz); /* the parameter reaches the plugin */
+  ENSURE(o1.torque_Nm > 0 && o1.fy_N < 0 && isfinite(o1.dtorque_dslip));
+
+  /* the same soil through bekker_wong, from the built-in folder on the same search path: at
+   * n = 1 with the peak at the bottom and no shear, both integrate the same stress
+   * k r (cos theta - cos theta1); 1e-6: 16 Gauss points integrate that smooth integrand to
+   * ~1e-12, so this is rounding plus the closed form */
+  if (terra_model_open(&bw, "bekker_wong", dirs, err, sizeof err)) {
+    fprintf(stderr, "%s\n", err);
+    ENSURE(0);
+  } else {
+    printf("bekker_wong: %s\n", bw.path);
+    ENSURE(strcmp(bw.path, ROVERLAB_PLUGINS_BUILD "/bekker_wong.so") == 0);
+    TerraSoil lin = soil;
+    lin.n = 1;
+    lin.a0 = lin.a1 = 0;
+    lin.c_Pa = 0;
+    lin.phi_rad = 0;
+    const double textbook[5] = {16, 0, 0, 0, 0};
+    TerraSliceOut ow, os;
+    bw.m->slice(&lin, textbook, &in, &ow);
+    sb.m->slice(&lin, p1, &in, &os);
+    printf("linear soil, no shear: scaled_bekker fz %.6f N fx %.6f N, bekker_wong fz %.6f N "
+           "fx %.6f N\n", os.fz_N, os.fx_N, ow.fz_N, ow.fx_N);
+    ENSURE_NEAR(ow.fz_N / os.fz_N, 1.0, 1e-6);
+    ENSURE_NEAR(ow.fx_N / os.fx_N, 1.0, 1e-6);
+    terra_model_close(&bw);
+  }
+  terra_model_close(&sb);
+  return ENSURE_DONE();
+}
+
+int main(int argc, char **argv) {
+  if (argc == 2 && strcmp(argv[1], "--out-of-tree") == 0) return out_of_tree();
+  if (argc != 1) {
+    fprintf(stderr, "usage: %s [--out-of-tree]\n", argv[0]);
+    return 2;
+  }
+  check_builtin();
+  check_bad_abi();
+  check_missing();
+  check_list();
+  check_env_first();
+  return ENSURE_DONE();
+}
