@@ -17,6 +17,7 @@
  * of a contact patch; J. Y. Wong, Theory of Ground Vehicles (Wiley), ch. 2: the same forms
  * and the Janosi-Hanamoto shear law. Multi-pass inputs are ignored apart from pre_sink_m. */
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "soil_plugin.h"
@@ -72,7 +73,11 @@ static int bc_slice(const TerraSoil *soil, const double *param, const TerraSlice
   janosi(fabs(tb) * L / Ky, &gy, &dgy);
 
   out->fz_N = fz;
-  out->fx_N = H - Rc;
+  /* a wheel at rest is pressed symmetrically: no compaction resistance */
+  double rolling = 1;
+  if (in->struct_size >= offsetof(TerraSliceIn, resting) + sizeof in->resting)
+    rolling = in->resting > 1 ? 0 : (in->resting > 0 ? 1 - in->resting : 1);
+  out->fx_N = H - rolling * Rc;
   out->fy_N = -(tb < 0 ? -1 : (tb > 0 ? 1 : 0)) * cap * gy;
   out->torque_Nm = H * r;
   out->dtorque_dslip = dH * r;

@@ -5,6 +5,7 @@
  * elastic rebound (Theory of Ground Vehicles, ch. 2), slip-sinkage after Lyasko (2010) or
  * Ding et al. (2014). Equations as in REFERENCES.md Part A. */
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "gauss_legendre.h"
@@ -100,16 +101,21 @@ static int bw_slice(const TerraSoil *soil, const double *param, const TerraSlice
   L.n = soil->n;
   L.n1s = 0;
   L.dlnk_ds = L.dn1s_ds = 0;
-  if (param[P_SLIP_SINKAGE] > 0.5 && s > 0) {
+  /* hosts older than the sinkage_slip field give none: use the slip */
+  double ss = in->struct_size >= offsetof(TerraSliceIn, sinkage_slip) + sizeof in->sinkage_slip
+                  ? in->sinkage_slip : s;
+  if (ss > 1) ss = 1;
+  if (param[P_SLIP_SINKAGE] > 0.5 && ss > 0) {
+    double fade = s > 0 ? ss / s : 1; /* d ss / d s at a given speed */
     if (soil->slip_sinkage == TERRA_SLIP_SINKAGE_DING) {
-      L.n1s = soil->n1 * s;
-      L.dn1s_ds = soil->n1;
+      L.n1s = soil->n1 * ss;
+      L.dn1s_ds = soil->n1 * fade;
     } else if (soil->slip_sinkage == TERRA_SLIP_SINKAGE_LYASKO) {
       /* Lyasko's sinkage ratio f = (1 + s)/(1 - 0.5 s) at equal load: the modulus that gives
        * it in W ~ k z^(n + 1/2) is k / f^(n + 1/2) */
-      double f = (1 + s) / (1 - 0.5 * s);
+      double f = (1 + ss) / (1 - 0.5 * ss);
       L.k /= pow(f, soil->n + 0.5);
-      L.dlnk_ds = -(soil->n + 0.5) * (1 / (1 + s) + 0.5 / (1 - 0.5 * s));
+      L.dlnk_ds = -(soil->n + 0.5) * (1 / (1 + ss) + 0.5 / (1 - 0.5 * ss)) * fade;
     }
   }
   L.pre_sink = in->pre_sink_m > 0 ? in->pre_sink_m : 0;
@@ -126,6 +132,13 @@ static int bw_slice(const TerraSoil *soil, const double *param, const TerraSlice
   double dthm_ds = thm > 0 && thm < th1 ? soil->a1 * th1 : 0;
   if (thm < 0) thm = 0;
   if (thm > th1) thm = th1;
+  /* at rest the peak moves to the bottom and the arc becomes symmetric */
+  double rolling = 1;
+  if (in->struct_size >= offsetof(TerraSliceIn, resting) + sizeof in->resting) {
+    rolling = in->resting > 1 ? 0 : (in->resting > 0 ? 1 - in->resting : 1);
+  }
+  thm *= rolling;
+  dthm_ds *= rolling;
 
   /* exit angle: the soil behind rebounds along the unloading line (Wong) from the peak
    * pressure of the arc; with unload_ratio kappa and no line, by about z / kappa */
@@ -138,6 +151,7 @@ static int bw_slice(const TerraSoil *soil, const double *param, const TerraSlice
     if (rebound > z_bottom) rebound = z_bottom;
     th2 = acos(1 - rebound / r);
   }
+  th2 += (1 - rolling) * (th1 - th2);
 
   /* grousers: the soil shears at their tips where they are dense enough to fill the arc */
   double rs = r;
@@ -189,9 +203,9 @@ static int bw_slice(const TerraSoil *soil, const double *param, const TerraSlice
       Itsin += w * tau * st;
       /* d tau / d slip: through j, and through sigma (the rear stress follows theta_m, and
        * slip-sinkage moves k); the exit angle is held fixed */
-      double sz, ss;
-      stress_slopes(&L, zl, sig, &sz, &ss);
-      double dsig = sz * dzl_dthm * dthm_ds + ss;
+      double sz, sslip;
+      stress_slopes(&L, zl, sig, &sz, &sslip);
+      double dsig = sz * dzl_dthm * dthm_ds + sslip;
       Idtau += w * (tmax * e * dj / K + (j >= 0 ? 1 : -1) * (1 - e) * tphi * dsig);
       Icap += w * tmax;
       /* lateral: j_y = r (1 - s)(theta1 - theta) tan(beta), resisting the lateral motion */

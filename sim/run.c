@@ -389,6 +389,7 @@ static int build_soil(SimRun *run, char *err, size_t err_size) {
     in->grouser_count = wh->grouser_count;
     in->grouser_height_m = wh->grouser_height_m;
     in->gravity_m_s2 = gmag;
+    in->dt_s = sc->dt_s;
   }
   return 0;
 }
@@ -670,6 +671,12 @@ static void stability(SimRun *run) {
         run->contact_fb[c].f1[0] == 0 && run->contact_fb[c].f1[1] == 0)
       continue; /* a contact carrying nothing does not support */
     memcpy(pts[n++], run->contact_pos[c], sizeof pts[0]);
+  }
+  /* wheels on soft soil stand on their contact patches */
+  for (int w = 0; run->hf && w < rv->nwheel; w++) {
+    if (!run->wout[w].soil_slices || !(run->wout[w].fz_N > 0)) continue;
+    for (int e = 0; e < 2 && n < SIM_STABILITY_MAX_POINTS; e++)
+      memcpy(pts[n++], run->wout[w].patch[e], sizeof pts[0]);
   }
   /* CoM and the d'Alembert force and moment of every body */
   double com[3] = {0, 0, 0}, M = rv->mass_kg;

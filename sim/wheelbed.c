@@ -108,6 +108,7 @@ int sim_wheelbed_run(const SimWheelBedSpec *sp, const SimSoilSet *soils, double 
   in.grouser_count = sp->grouser_count;
   in.grouser_height_m = sp->grouser_height_m;
   in.gravity_m_s2 = sp->gravity_m_s2;
+  in.dt_s = sp->dt_s;
   TerraWheelState st;
   memset(&st, 0, sizeof st);
   st.dir = 1;

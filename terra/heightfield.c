@@ -35,10 +35,11 @@ TerraHeightfield *terra_hf_create(const TerraGround *base, double cx, double cy,
   size_t n = (size_t)hf->nx * (size_t)hf->ny;
   hf->h = malloc(n * sizeof *hf->h);
   hf->sink = calloc(n, sizeof *hf->sink);
+  hf->dep = calloc(n, sizeof *hf->dep);
   hf->zu = calloc(n, sizeof *hf->zu);
   hf->pu = calloc(n, sizeof *hf->pu);
   hf->soil = malloc(n);
-  if (!hf->h || !hf->sink || !hf->zu || !hf->pu || !hf->soil) {
+  if (!hf->h || !hf->sink || !hf->dep || !hf->zu || !hf->pu || !hf->soil) {
     terra_hf_free(hf);
     goto oom;
   }
@@ -58,6 +59,7 @@ void terra_hf_free(TerraHeightfield *hf) {
   if (!hf) return;
   free(hf->h);
   free(hf->sink);
+  free(hf->dep);
   free(hf->zu);
   free(hf->pu);
   free(hf->soil);
@@ -86,6 +88,20 @@ double terra_hf_height(const TerraHeightfield *hf, double x, double y) {
   double fu = u - i, fv = v - j;
   const float *r0 = hf->h + (size_t)j * hf->nx + i, *r1 = r0 + hf->nx;
   return (1 - fv) * ((1 - fu) * r0[0] + fu * r0[1]) + fv * ((1 - fu) * r1[0] + fu * r1[1]);
+}
+
+double terra_hf_height_undeposited(const TerraHeightfield *hf, double x, double y) {
+  double u = (x - hf->x0) / hf->cell_m, v = (y - hf->y0) / hf->cell_m;
+  if (!(u >= 0 && v >= 0 && u <= hf->nx - 1 && v <= hf->ny - 1))
+    return terra_ground_height(&hf->base, x, y);
+  int i = (int)u, j = (int)v;
+  if (i > hf->nx - 2) i = hf->nx - 2;
+  if (j > hf->ny - 2) j = hf->ny - 2;
+  double fu = u - i, fv = v - j, z[4];
+  size_t k[4] = {(size_t)j * hf->nx + i, (size_t)j * hf->nx + i + 1,
+                 (size_t)(j + 1) * hf->nx + i, (size_t)(j + 1) * hf->nx + i + 1};
+  for (int q = 0; q < 4; q++) z[q] = hf->h[k[q]] - hf->dep[k[q]];
+  return (1 - fv) * ((1 - fu) * z[0] + fu * z[1]) + fv * ((1 - fu) * z[2] + fu * z[3]);
 }
 
 void terra_hf_normal(const TerraHeightfield *hf, double x, double y, double n[3]) {
@@ -118,5 +134,5 @@ double terra_hf_volume(const TerraHeightfield *hf) {
 
 size_t terra_hf_bytes(const TerraHeightfield *hf) {
   size_t n = (size_t)hf->nx * (size_t)hf->ny;
-  return sizeof *hf + n * (4 * sizeof(float) + 1);
+  return sizeof *hf + n * (5 * sizeof(float) + 1);
 }

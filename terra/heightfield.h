@@ -16,8 +16,8 @@ typedef struct TerraHeightfield {
   double x0, y0;       /* world position of node (0, 0) */
   TerraGround base;    /* the surface the grid was sampled from, and continues outside it */
   float *h;            /* node height [m] */
-  float *sink;         /* plastic sinkage below the virgin surface [m]; < 0 where soil was
-                          deposited */
+  float *sink;         /* plastic sinkage of the soil below the virgin surface [m] */
+  float *dep;          /* loose soil deposited on top (rims, berms) [m] */
   float *zu;           /* deepest depth below the virgin surface it was pressed to [m] */
   float *pu;           /* largest normal stress it carried [Pa] */
   uint8_t *soil;       /* soil id (index into the run's soil table) */
@@ -38,6 +38,8 @@ void terra_hf_set_soil_rect(TerraHeightfield *hf, double x0, double x1, double y
 
 /* bilinear height at (x, y) [m] */
 double terra_hf_height(const TerraHeightfield *hf, double x, double y);
+/* bilinear height of the surface without the soil deposited on it (rims, berms) [m] */
+double terra_hf_height_undeposited(const TerraHeightfield *hf, double x, double y);
 /* unit upward normal of the bilinear surface at (x, y) */
 void terra_hf_normal(const TerraHeightfield *hf, double x, double y, double n[3]);
 /* index of the node nearest to (x, y), or -1 outside the grid */

@@ -8,9 +8,11 @@
  * (colon-separated folders) and then from its own plugin folder, and refuses it unless
  * abi_version equals TERRA_SOIL_ABI_VERSION and struct_size covers the fields of that version.
  *
- * Versioning: structs only grow at their end (append-only). A change that breaks an existing
- * field raises TERRA_SOIL_ABI_VERSION. Every struct the host passes starts with its own size,
- * so a plugin built against an older header reads only what it knows.
+ * Versioning: structs only grow at their end (append-only), and a new field's zero value
+ * keeps the behaviour from before it. A change that breaks an existing field raises
+ * TERRA_SOIL_ABI_VERSION. Every struct the host passes starts with its own size, so a plugin
+ * built against an older header reads only what it knows, and a newer plugin checks
+ * struct_size before it reads a field an older host may not have.
  *
  * Geometry, slip and the soil's state are the host's job; a plugin turns them into stresses
  * and their resultants for one lateral slice of a wheel. Angles are measured from the terrain
@@ -69,6 +71,12 @@ typedef struct TerraSliceIn {
                              soil toward +axle / -axle (lateral bulldozing); 0 otherwise */
   int32_t grouser_count;
   double grouser_height_m;
+  double sinkage_slip;    /* the slip the slip-sinkage law uses: the slip, faded out as the
+                             wheel comes to rest (a wheel that does not travel does not dig) */
+  double resting;         /* 0 for a wheel rolling or spinning forward (the classic arc),
+                             rising to 1 as it comes to rest: a wheel at rest is pressed
+                             symmetrically (peak at the bottom, exit angle = entry angle), so
+                             it is not pushed back by a rolling resistance it does not have */
 } TerraSliceIn;
 
 /* the slice's resultants, in the local terrain frame: x along travel, z the terrain normal,

@@ -4,8 +4,14 @@
 #include <math.h>
 #include <string.h>
 
-#define V_DEAD 1e-3  /* [m/s] below this the travel sense keeps its last value */
+/* the travel sense turns only after the wheel has moved this far against it, so that a wheel
+ * at rest, or jittering, keeps its front (where the virgin soil is) */
+#define TURN_DISTANCE_CELLS 1.0
 #define V_EPS 5e-3   /* [m/s] slip and slip angle are regularised below this speed */
+#define V_DIG 1e-2   /* [m/s] slip-sinkage fades out below this travel speed */
+#define V_ROLL 1e-2  /* [m/s] the stress distribution of a rolling wheel fades to that of a
+                        wheel at rest below this forward speed (of the centre or the rim) */
+#define BERM_CELLS 4 /* the berm spreads over this many cells ahead of the entry */
 #define THETA_MAX (80.0 * M_PI / 180.0) /* entry angles beyond are a buried wheel */
 
 static double dot3(const double a[3], const double b[3]) {
@@ -54,9 +60,9 @@ static double entry_angle(const TerraHeightfield *hf, const double ck[3], const 
   return th1;
 }
 
-/* the normal of the surface the wheel is about to roll onto: fitted to the terrain ahead of
- * it over its own length and width, so that neither its rut behind nor the grid's cell-scale
- * roughness tilts the frame the stresses are computed in */
+/* the normal of the surface the wheel is about to roll onto: from the terrain just ahead of
+ * its entry point, without the soil deposited in rims and berms, so that neither its own rut
+ * behind, nor the berm it pushes, tilts the frame the stresses are computed in */
 static int surface_normal(const TerraHeightfield *hf, const TerraWheelIn *in,
                           const TerraWheelState *st, double n[3]) {
   double up[3] = {0, 0, 1}, fh[3];
@@ -64,13 +70,15 @@ static int surface_normal(const TerraHeightfield *hf, const TerraWheelIn *in,
   if (normalize(fh)) return -1;
   double ah[3] = {-fh[1], fh[0], 0}; /* horizontal lateral: up x forward */
   int dir = st->dir ? st->dir : (in->omega < 0 ? -1 : 1);
-  double r = in->r_m, hb = 0.5 * in->b_m > 2 * hf->cell_m ? 0.5 * in->b_m : 2 * hf->cell_m;
-  double px = in->c[0] + dir * 0.75 * r * fh[0], py = in->c[1] + dir * 0.75 * r * fh[1];
+  double r = in->r_m, hb = 0.25 * in->b_m > 2 * hf->cell_m ? 0.25 * in->b_m : 2 * hf->cell_m;
+  /* the surface just ahead of where the wheel enters it */
   double e = 0.25 * r > 2 * hf->cell_m ? 0.25 * r : 2 * hf->cell_m;
-  double hf1 = terra_hf_height(hf, px + e * fh[0], py + e * fh[1]);
-  double hb1 = terra_hf_height(hf, px - e * fh[0], py - e * fh[1]);
-  double hl = terra_hf_height(hf, px + hb * ah[0], py + hb * ah[1]);
-  double hr = terra_hf_height(hf, px - hb * ah[0], py - hb * ah[1]);
+  double xe = r * sin(st->theta1[0] > 0.1 ? st->theta1[0] : 0.1) + e;
+  double px = in->c[0] + dir * xe * fh[0], py = in->c[1] + dir * xe * fh[1];
+  double hf1 = terra_hf_height_undeposited(hf, px + e * fh[0], py + e * fh[1]);
+  double hb1 = terra_hf_height_undeposited(hf, px - e * fh[0], py - e * fh[1]);
+  double hl = terra_hf_height_undeposited(hf, px + hb * ah[0], py + hb * ah[1]);
+  double hr = terra_hf_height_undeposited(hf, px - hb * ah[0], py - hb * ah[1]);
   double gx = (hf1 - hb1) / (2 * e), gy = (hl - hr) / (2 * hb); /* slopes along fh and ah */
   for (int k = 0; k < 3; k++) n[k] = up[k] - gx * fh[k] - gy * ah[k];
   return normalize(n);
@@ -92,11 +100,17 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
     memset(st->active, 0, sizeof st->active);
     return;
   }
-  /* travel sense, with a dead band so a wheel at rest keeps its front */
-  double vf = dot3(in->v, f);
+  /* travel sense: it turns once the wheel has gone a cell's length the other way */
   if (st->dir == 0) st->dir = in->omega < 0 ? -1 : 1;
-  if (vf > V_DEAD) st->dir = 1;
-  else if (vf < -V_DEAD) st->dir = -1;
+  if (st->has_last) {
+    double dc[3] = {in->c[0] - st->last_c[0], in->c[1] - st->last_c[1], in->c[2] - st->last_c[2]};
+    double along = st->dir * dot3(dc, f);
+    st->back_m = along < 0 ? st->back_m - along : fmax(0.0, st->back_m - along);
+    if (st->back_m > TURN_DISTANCE_CELLS * hf->cell_m) {
+      st->dir = -st->dir;
+      st->back_m = 0;
+    }
+  }
   int dir = st->dir;
   double d[3] = {dir * f[0], dir * f[1], dir * f[2]}, ap[3];
   cross3(n, d, ap);
@@ -123,6 +137,14 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
   double tb = vy / denx;
   out->slip = s;
   out->tan_beta = tb;
+  /* slip-sinkage is reached by digging: the slip it sees relaxes toward the slip (faded out
+   * at rest) while the rim sweeps about one contact length of soil */
+  double dig_target = s * fmin(1.0, fmax(fabs(rw), fabs(vx)) / V_DIG);
+  double contact_len = r * fmax(st->theta1[0], 0.1) + hf->cell_m;
+  double sweep = fmin(1.0, fabs(rw) * (in->dt_s > 0 ? in->dt_s : 0) / contact_len);
+  st->dig_slip += (dig_target - st->dig_slip) * sweep;
+  double dig = st->dig_slip;
+  double rolling = fmin(1.0, fmax(0.0, fmax(vx, rw)) / V_ROLL);
 
   double ds = b / ns;
   double th_min = asin(fmin(0.99, 1.5 * M_SQRT2 * hf->cell_m / r));
@@ -159,14 +181,16 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
     si.ds_m = ds;
     si.theta1_rad = th1;
     si.slip = s;
+    si.sinkage_slip = dig;
+    si.resting = 1 - rolling;
     si.tan_beta = tb;
     si.gravity_m_s2 = in->gravity_m_s2;
     si.unload_m = soils->own_unloading ? st->z_peak[k] - zl : 0;
     /* the soil ahead, at the entry: what earlier passes left */
     double xe = r * sin(th1) + hf->cell_m;
     long node = terra_hf_node(hf, ck[0] + xe * d[0], ck[1] + xe * d[1]);
-    if (node >= 0 && hf->sink[node] > 0) {
-      si.pre_sink_m = hf->sink[node];
+    if (node >= 0 && hf->sink[node] > hf->dep[node]) {
+      si.pre_sink_m = hf->sink[node] - hf->dep[node];
       si.pre_zu_m = hf->zu[node];
       si.pre_pu_Pa = hf->pu[node];
     }
@@ -185,6 +209,11 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
       continue;
     }
     st->active[k] = 1;
+    for (int q = 0; q < 3; q++) { /* the rim's lowest point */
+      double pq = ck[q] - r * n[q];
+      if (out->soil_slices == 0) out->patch[0][q] = pq;
+      out->patch[1][q] = pq;
+    }
     st->rebound[k] = so.rebound_m;
     st->sigma[k] = so.sigma_max_Pa;
     out->soil_slices++;
@@ -213,11 +242,15 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
   /* the shear: the soil's torque T acts as a force T/rs at the rim; the slip velocity enters
    * s through u / den, so dF/du = (dT/ds) / (rs den) */
   out->shear_N = T / rs;
-  out->shear_c = fmax(dT / (rs * den), 1.0);
   out->shear_u0 = rs * dir * in->omega - vx;
+  /* the slope is the larger of the local one and the secant to the origin: once the shear
+   * saturates its local slope vanishes, and a step linearised on it would not pull the slip
+   * back; the secant does (the force is odd in the slip to first order) */
+  out->shear_c = fmax(fmax(dT / (rs * den), fabs(out->shear_N) / fmax(fabs(rw - vx), 0.1 * den)),
+                      1.0);
   out->shear_cap_N = fmax(cap, fabs(out->shear_N));
   out->lat_N = Fy;
-  out->lat_c = fmax(-dFy / denx, 1.0);
+  out->lat_c = fmax(fmax(-dFy / denx, fabs(Fy) / fmax(fabs(vy), 0.1 * denx)), 1.0);
   out->lat_v0 = vy;
   out->lat_cap_N = fmax(cap, fabs(Fy));
   out->normal_k = kz > 1.0 ? kz : 1.0;
@@ -236,7 +269,7 @@ static void deposit(TerraHeightfield *hf, double x, double y, double vol) {
   }
   double dh = vol / (hf->cell_m * hf->cell_m);
   hf->h[k] += (float)dh;
-  hf->sink[k] -= (float)dh;
+  hf->dep[k] += (float)dh;
 }
 
 void terra_wheel_deform(TerraHeightfield *hf, const TerraSoilTable *soils,
@@ -277,15 +310,21 @@ void terra_wheel_deform(TerraHeightfield *hf, const TerraSoilTable *soils,
       if (zeta <= target) continue;
       double dz = (zeta - target) / nz; /* lowering along the world vertical */
       hf->h[node] -= (float)dz;
-      hf->sink[node] += (float)dz;
+      /* the loose deposit goes first, then the soil below is compacted */
+      double loose = hf->dep[node] < dz ? hf->dep[node] : dz;
+      hf->dep[node] -= (float)loose;
+      hf->sink[node] += (float)(dz - loose);
       double zu = hf->sink[node] + st->rebound[k];
       if (zu > hf->zu[node]) hf->zu[node] = (float)zu;
       if (st->sigma[k] > hf->pu[node]) hf->pu[node] = (float)st->sigma[k];
-      /* the displaced soil: part ahead of the slice's entry, the rest to both rims */
+      /* the displaced soil: part spread ahead of the slice's entry (the berm), the rest to
+       * both rims */
       double vol = dz * area;
-      double bx = in->c[0] + (r * sin(st->theta1[k]) + 1.5 * cell) * d[0] + eta * a[0];
-      double by = in->c[1] + (r * sin(st->theta1[k]) + 1.5 * cell) * d[1] + eta * a[1];
-      deposit(hf, bx - r * n[0], by - r * n[1], berm * vol);
+      for (int ahead = 1; ahead <= BERM_CELLS; ahead++) {
+        double xa = r * sin(st->theta1[k]) + (ahead + 0.5) * cell;
+        double bx = in->c[0] + xa * d[0] + eta * a[0], by = in->c[1] + xa * d[1] + eta * a[1];
+        deposit(hf, bx - r * n[0], by - r * n[1], berm * vol / BERM_CELLS);
+      }
       for (int side = -1; side <= 1; side += 2) {
         for (int ring = 1; ring <= 2; ring++) {
           double off = side * (0.5 * b + ring * cell);
@@ -309,6 +348,7 @@ static void steady_sum(const TerraSoilEntry *e, const TerraWheelIn *in, double t
   si.ds_m = in->b_m / ns;
   si.theta1_rad = th1;
   si.slip = slip;
+  si.sinkage_slip = slip;
   si.gravity_m_s2 = in->gravity_m_s2;
   si.grouser_count = in->grouser_count;
   si.grouser_height_m = in->grouser_height_m;

@@ -39,11 +39,15 @@ typedef struct TerraWheelIn {
   int grouser_count;
   double grouser_height_m;
   double gravity_m_s2;
+  double dt_s;            /* time step (the slip-sinkage state relaxes over rim travel) */
 } TerraWheelIn;
 
 /* what a wheel carries from step to step */
 typedef struct TerraWheelState {
   int dir;                              /* travel sense along the heading: +1 / -1 */
+  double back_m;                        /* distance moved against dir since the last turn */
+  double dig_slip;                      /* slip the slip-sinkage law sees: it follows the slip
+                                           as the rim travels about one contact length */
   int has_last;
   double last_c[3];
   double z_peak[TERRA_MAX_SLICES];      /* deepest local sinkage in this contact [m] */
@@ -61,6 +65,7 @@ typedef struct TerraWheelOut {
   double d[3];            /* travel direction in the terrain plane */
   double a[3];            /* lateral, n x d */
   double point[3];        /* where the shear acts: the rim below the centre */
+  double patch[2][3];     /* lowest rim points of the outermost slices in contact */
   double f_centre[3];     /* force at the centre, world, besides support and shear [N] */
   /* the shear along d at `point`, linearised in the slip velocity u = r_s w - v.d:
    * F(u) = shear_N + shear_c (u - shear_u0), |F| <= shear_cap_N */
