@@ -154,7 +154,7 @@ int sim_wheelbed_run(const SimWheelBedSpec *sp, const SimSoilSet *soils, double 
   out->warnings = st.warnings;
   out->sim_s = steps * sp->dt_s;
   TerraSteady ss;
-  if (terra_wheel_steady(&soils->table.e[0], &in, sp->load_N, slip, &ss) == 0) {
+  if (terra_wheel_steady(&soils->table.e[0], &in, sp->load_N, slip, 0, &ss) == 0) {
     out->steady_ok = 1;
     out->steady_sinkage_m = ss.sinkage_m;
     out->steady_drawbar_pull_N = ss.drawbar_pull_N;

@@ -22,6 +22,7 @@ typedef struct TerraHeightfield {
   float *pu;           /* largest normal stress it carried [Pa] */
   uint8_t *soil;       /* soil id (index into the run's soil table) */
   double lost_m3;      /* soil moved off the grid by deformation */
+  double moved_m3;     /* soil displaced by deformation so far (lowered volume) */
 } TerraHeightfield;
 
 /* a grid of length_m x width_m centred on (cx, cy), sampled from `base`, every node of soil

@@ -320,6 +320,7 @@ void terra_wheel_deform(TerraHeightfield *hf, const TerraSoilTable *soils,
       /* the displaced soil: part spread ahead of the slice's entry (the berm), the rest to
        * both rims */
       double vol = dz * area;
+      hf->moved_m3 += vol;
       for (int ahead = 1; ahead <= BERM_CELLS; ahead++) {
         double xa = r * sin(st->theta1[k]) + (ahead + 0.5) * cell;
         double bx = in->c[0] + xa * d[0] + eta * a[0], by = in->c[1] + xa * d[1] + eta * a[1];
@@ -338,7 +339,7 @@ void terra_wheel_deform(TerraHeightfield *hf, const TerraSoilTable *soils,
 
 /* resultants of all slices at one entry angle on flat virgin soil */
 static void steady_sum(const TerraSoilEntry *e, const TerraWheelIn *in, double th1, double slip,
-                       TerraSteady *out) {
+                       double resting, TerraSteady *out) {
   int ns = in->nslice < 1 ? 1 : (in->nslice > TERRA_MAX_SLICES ? TERRA_MAX_SLICES : in->nslice);
   TerraSliceIn si;
   memset(&si, 0, sizeof si);
@@ -349,6 +350,7 @@ static void steady_sum(const TerraSoilEntry *e, const TerraWheelIn *in, double t
   si.theta1_rad = th1;
   si.slip = slip;
   si.sinkage_slip = slip;
+  si.resting = resting;
   si.gravity_m_s2 = in->gravity_m_s2;
   si.grouser_count = in->grouser_count;
   si.grouser_height_m = in->grouser_height_m;
@@ -365,16 +367,16 @@ static void steady_sum(const TerraSoilEntry *e, const TerraWheelIn *in, double t
 }
 
 int terra_wheel_steady(const TerraSoilEntry *e, const TerraWheelIn *in, double load_N,
-                       double slip, TerraSteady *out) {
+                       double slip, double resting, TerraSteady *out) {
   double lo = 0, hi = 0.5 * M_PI;
-  steady_sum(e, in, hi, slip, out);
+  steady_sum(e, in, hi, slip, resting, out);
   if (!(out->fz_N >= load_N)) return -1;
   for (int it = 0; it < 100 && hi - lo > 1e-12; it++) {
     double mid = 0.5 * (lo + hi);
-    steady_sum(e, in, mid, slip, out);
+    steady_sum(e, in, mid, slip, resting, out);
     if (out->fz_N < load_N) lo = mid;
     else hi = mid;
   }
-  steady_sum(e, in, 0.5 * (lo + hi), slip, out);
+  steady_sum(e, in, 0.5 * (lo + hi), slip, resting, out);
   return 0;
 }

@@ -94,13 +94,14 @@ void terra_wheel_deform(TerraHeightfield *hf, const TerraSoilTable *soils,
                         const TerraWheelOut *out);
 
 /* the quasi-static steady state of a wheel on flat virgin soil under vertical load W at slip
- * s (no slip angle, no unloading): the entry angle that carries W, found by bisection, and the
- * resultants there. Every slice sees the same soil `e`. returns 0, -1 when the soil cannot
- * carry W before the wheel is buried to its axle. */
+ * s (no slip angle, no unloading), rolling (resting 0) or at rest (resting 1): the entry
+ * angle that carries W, found by bisection, and the resultants there. Every slice sees the
+ * same soil `e`. returns 0, -1 when the soil cannot carry W before the wheel is buried to its
+ * axle. */
 typedef struct TerraSteady {
   double theta1_rad, sinkage_m, fz_N, drawbar_pull_N, torque_Nm;
 } TerraSteady;
 int terra_wheel_steady(const TerraSoilEntry *e, const TerraWheelIn *in, double load_N,
-                       double slip, TerraSteady *out);
+                       double slip, double resting, TerraSteady *out);
 
 #endif

@@ -31,6 +31,13 @@ if(NOT ROVERLAB_SANITIZE)
   add_test(NAME sim_no_allocation_in_step COMMAND test_noalloc)
 endif()
 
+# soft soil in the dynamic simulation
+roverlab_test(test_soft_soil sim/test_soft_soil.c)
+add_dependencies(test_soft_soil rigid bekker_wong bekker_closed)
+foreach(case wheelbed rest multipass volume slope)
+  add_test(NAME sim_soft_${case} COMMAND test_soft_soil ${case})
+endforeach()
+
 roverlab_test(test_step sim/test_step.c)
 add_test(NAME sim_step_climbing COMMAND test_step)
 

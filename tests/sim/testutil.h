@@ -7,6 +7,7 @@
 #include "rover.h"
 #include "run_internal.h"
 #include "sim.h"
+#include "soils.h"
 
 static inline SimRover *tu_rover(const char *family, const SimOverride *ovr, int novr) {
   char path[1024], err[2048];
@@ -28,6 +29,20 @@ static inline SimScenario *tu_scenario(const char *name, const SimOverride *ovr,
     exit(1);
   }
   return s;
+}
+
+/* the scenario's soils with the built plugins (NULL for a rigid-ground scenario) */
+static inline SimSoilSet *tu_soils(const SimScenario *sc, int textbook) {
+  if (!sc->soil[0]) return NULL;
+  char err[2048];
+  const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
+  SimSoilRequest req = {ROVERLAB_ASSETS_BUILD, dirs, NULL, sc->model, textbook, NULL, 0, NULL};
+  SimSoilSet *ss = sim_soils_load(sc, &req, err, sizeof err);
+  if (!ss) {
+    fprintf(stderr, "cannot load the soils of %s: %s\n", sc->name, err);
+    exit(1);
+  }
+  return ss;
 }
 
 static inline SimRun *tu_run(const SimRover *r, const SimScenario *s, const SimRunOptions *o) {

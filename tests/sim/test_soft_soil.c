@@ -1,0 +1,212 @@
+/* test_soft_soil.c - the wheel-soil contact in the dynamic simulation, held against the soil
+ * model's own quasi-static solution and against conservation:
+ *   wheelbed   the dynamic single-wheel test bed equals the quasi-static steady state (3 %)
+ *   rest       a rover at rest on flat_soft: each wheel sinks as one wheel at its own load (5 %)
+ *   multipass  middle and rear wheels add less sinkage than the front wheel made
+ *   volume     deformation conserves the soil volume (2 % of what it moved)
+ *   slope      on slope_soft the slip rises with the angle; beyond its limit the rover digs in
+ *              and ends stuck
+ * Usage: test_soft_soil CASE */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "ensure.h"
+#include "testutil.h"
+#include "wheelbed.h"
+
+/* ---- the dynamic test bed against the quasi-static solution ------------------------------ */
+static void wheelbed(void) {
+  const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
+  char err[2048];
+  for (int textbook = 1; textbook >= 0; textbook--) {
+    SimSoilRequest req = {ROVERLAB_ASSETS_BUILD, dirs, "lete_sand", NULL, textbook, NULL, 0, NULL};
+    SimSoilSet *ss = sim_soils_load(NULL, &req, err, sizeof err);
+    ENSURE(ss != NULL);
+    if (!ss) return;
+    SimWheelBedSpec sp = sim_wheelbed_defaults();
+    sp.duration_s = 12;
+    const double slips[] = {0.1, 0.2, 0.4, 0.6, 0.8};
+    for (int i = 0; i < 5; i++) {
+      SimWheelBedPoint p;
+      ENSURE(sim_wheelbed_run(&sp, ss, slips[i], &p, err, sizeof err) == 0);
+      ENSURE(p.steady_ok);
+      double W = sp.load_N;
+      printf("%s s %.1f: sinkage %.3f mm (steady %.3f), DP %.3f N (%.3f), T %.4f N m (%.4f), "
+             "slip seen %.4f\n", textbook ? "textbook" : "defaults", slips[i], 1e3 * p.sinkage_m,
+             1e3 * p.steady_sinkage_m, p.drawbar_pull_N, p.steady_drawbar_pull_N, p.torque_Nm,
+             p.steady_torque_Nm, p.slip_measured);
+      /* 3 % (the issue's bound). DP crosses zero at low slip, so it is held to 3 % of the
+       * load (REFERENCES Part C: compare DP/W with an absolute tolerance). The support must
+       * carry the load exactly on average (0.5 %: the averaging window's residual bounce). */
+      ENSURE_NEAR(p.sinkage_m / p.steady_sinkage_m, 1.0, 0.03);
+      ENSURE_NEAR(p.torque_Nm / p.steady_torque_Nm, 1.0, 0.03);
+      ENSURE_NEAR(p.drawbar_pull_N / W, p.steady_drawbar_pull_N / W, 0.03);
+      ENSURE_NEAR(p.fz_N / W, 1.0, 0.005);
+      ENSURE_NEAR(p.slip_measured, slips[i], 0.01);
+    }
+    sim_soils_free(ss);
+  }
+}
+
+/* a soft scenario's run, with its soils; the caller frees both */
+static SimRun *soft_run(SimScenario *sc, SimSoilSet **ss, SimRover **rv) {
+  *rv = tu_rover(sc->rover, NULL, 0);
+  *ss = tu_soils(sc, 0);
+  SimRunOptions opt = {NULL, 0, *ss};
+  return tu_run(*rv, sc, &opt);
+}
+
+/* ---- at rest: each wheel sinks as one wheel under its own load --------------------------- */
+static void rest(void) {
+  SimScenario *sc = tu_scenario("flat_soft", NULL, 0);
+  sc->speed_m_s = 0;
+  sc->duration_s = 8;
+  SimSoilSet *ss;
+  SimRover *rv;
+  SimRun *run = soft_run(sc, &ss, &rv);
+  /* average the last 2 s */
+  double fz[SIM_MAX_WHEELS] = {0}, z[SIM_MAX_WHEELS] = {0};
+  int n = 0;
+  while (sim_run_step(run) == SIM_RUNNING)
+    if (run->t > sc->duration_s - 2) {
+      for (int w = 0; w < rv->nwheel; w++) {
+        fz[w] += run->w_fz[w];
+        z[w] += run->w_sinkage[w];
+      }
+      n++;
+    }
+  double total = 0;
+  for (int w = 0; w < rv->nwheel; w++) {
+    fz[w] /= n;
+    z[w] /= n;
+    total += fz[w];
+    /* one wheel at rest (symmetric arc, no slip) on the same soil at the same load */
+    TerraSteady st;
+    ENSURE(terra_wheel_steady(&ss->table.e[0], &run->win[w], fz[w], 0, 1, &st) == 0);
+    printf("%-9s load %6.1f N: sinkage %.3f mm, one wheel at rest %.3f mm (%+.2f %%)\n",
+           rv->wheel[w].name, fz[w], 1e3 * z[w], 1e3 * st.sinkage_m,
+           100 * (z[w] / st.sinkage_m - 1));
+    ENSURE_NEAR(z[w] / st.sinkage_m, 1.0, 0.05); /* the 5 % */
+  }
+  const double *g = sc->gravity;
+  double Mg = rv->mass_kg * sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  printf("sum of wheel loads %.2f N, M g %.2f N\n", total, Mg);
+  ENSURE_NEAR(total / Mg, 1.0, 0.005); /* static equilibrium, as on hard ground */
+  sim_run_free(run);
+  sim_soils_free(ss);
+  sim_rover_free(rv);
+  sim_scenario_free(sc);
+}
+
+/* ---- multi-pass: the wheels behind add less than the front wheel made --------------------- */
+static void multipass(void) {
+  SimScenario *sc = tu_scenario("flat_soft", NULL, 0);
+  SimSoilSet *ss;
+  SimRover *rv;
+  SimRun *run = soft_run(sc, &ss, &rv);
+  /* exomars: front, middle, rear wheel on each side share a track; average the last 8 s,
+   * when all three roll in the rut the front one makes */
+  const char *names[3][2] = {{"fl", "fr"}, {"ml", "mr"},
+                             {"rl", "rr"}};
+  int idx[3][2];
+  for (int a = 0; a < 3; a++)
+    for (int s = 0; s < 2; s++) {
+      idx[a][s] = -1;
+      for (int w = 0; w < rv->nwheel; w++)
+        if (strcmp(rv->wheel[w].name, names[a][s]) == 0) idx[a][s] = w;
+      ENSURE(idx[a][s] >= 0);
+    }
+  double z[3] = {0};
+  long n = 0;
+  while (sim_run_step(run) == SIM_RUNNING)
+    if (run->t > sc->duration_s - 8) {
+      for (int a = 0; a < 3; a++)
+        for (int s = 0; s < 2; s++) z[a] += 0.5 * run->w_sinkage[idx[a][s]];
+      n++;
+    }
+  for (int a = 0; a < 3; a++) z[a] /= n;
+  printf("sinkage below the virgin surface: front %.3f mm, middle %.3f mm (adds %.3f), "
+         "rear %.3f mm (adds %.3f)\n", 1e3 * z[0], 1e3 * z[1], 1e3 * (z[1] - z[0]), 1e3 * z[2],
+         1e3 * (z[2] - z[1]));
+  ENSURE(sim_run_metrics(run)->outcome == SIM_COMPLETED);
+  ENSURE(z[0] > 0);
+  ENSURE(z[1] - z[0] < z[0]);
+  ENSURE(z[2] - z[1] < z[0]);
+  /* the rut is deeper behind the middle wheel than behind the front one: it does add */
+  ENSURE(z[1] >= z[0]);
+  sim_run_free(run);
+  sim_soils_free(ss);
+  sim_rover_free(rv);
+  sim_scenario_free(sc);
+}
+
+/* ---- volume conservation ------------------------------------------------------------------ */
+static void volume(void) {
+  const char *soils[] = {"lete_sand", "toyoura_sand"};
+  for (int k = 0; k < 2; k++) {
+    SimScenario *sc = tu_scenario("flat_soft", NULL, 0);
+    snprintf(sc->soil, sizeof sc->soil, "%s", soils[k]);
+    sc->duration_s = 20;
+    SimSoilSet *ss;
+    SimRover *rv;
+    SimRun *run = soft_run(sc, &ss, &rv);
+    double v0 = terra_hf_volume(run->hf);
+    sim_run_to_end(run);
+    double v1 = terra_hf_volume(run->hf), moved = run->hf->moved_m3;
+    printf("%s: volume change %.3e m^3 for %.3e m^3 displaced (%.4f %%), %.3e m^3 off the grid\n",
+           soils[k], v1 - v0, moved, 100 * fabs(v1 - v0) / moved, run->hf->lost_m3);
+    ENSURE(moved > 1e-4);
+    /* 2 %: the bound; what remains is float rounding of the node heights */
+    ENSURE(fabs(v1 - v0) <= 0.02 * moved);
+    sim_run_free(run);
+    sim_soils_free(ss);
+    sim_rover_free(rv);
+    sim_scenario_free(sc);
+  }
+}
+
+/* ---- a soft slope: slip rises with the angle, then the rover digs in ---------------------- */
+static void slope(void) {
+  const double angles[] = {0, 5, 10, 20};
+  double slip[4], sink[4];
+  SimOutcome out[4];
+  for (int i = 0; i < 4; i++) {
+    SimOverride o = {"slope_deg", angles[i]};
+    SimScenario *sc = tu_scenario("slope_soft", &o, 1);
+    SimSoilSet *ss;
+    SimRover *rv;
+    SimRun *run = soft_run(sc, &ss, &rv);
+    sim_run_to_end(run);
+    const SimMetrics *m = sim_run_metrics(run);
+    slip[i] = m->mean_slip;
+    sink[i] = m->max_sinkage_m;
+    out[i] = m->outcome;
+    printf("slope %4.1f deg: %s (%s), mean slip %.3f, max sinkage %.2f mm, distance %.3f m\n",
+           angles[i], sim_outcome_name(m->outcome), m->reason, slip[i], 1e3 * sink[i],
+           m->distance_m);
+    sim_run_free(run);
+    sim_soils_free(ss);
+    sim_rover_free(rv);
+    sim_scenario_free(sc);
+  }
+  for (int i = 0; i < 3; i++) ENSURE(out[i] == SIM_COMPLETED);
+  ENSURE(slip[0] < slip[1] && slip[1] < slip[2]);
+  ENSURE(out[3] == SIM_STUCK);
+  /* digging in: the stuck rover sinks well past what it sank climbing within its limit */
+  ENSURE(sink[3] > 1.5 * sink[2]);
+}
+
+int main(int argc, char **argv) {
+  const char *c = argc > 1 ? argv[1] : "";
+  if (strcmp(c, "wheelbed") == 0) wheelbed();
+  else if (strcmp(c, "rest") == 0) rest();
+  else if (strcmp(c, "multipass") == 0) multipass();
+  else if (strcmp(c, "volume") == 0) volume();
+  else if (strcmp(c, "slope") == 0) slope();
+  else {
+    fprintf(stderr, "usage: test_soft_soil wheelbed|rest|multipass|volume|slope\n");
+    return 2;
+  }
+  return ENSURE_DONE();
+}
