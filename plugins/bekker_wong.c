@@ -14,7 +14,8 @@
 enum { P_QUAD, P_REBOUND, P_SLIP_SINKAGE, P_BULLDOZING, P_GROUSERS, P_UNLOAD_RATIO, P_NPARAM };
 
 static const TerraParamInfo k_params[P_NPARAM] = {
-    {"quad_points", "-", "Gauss-Legendre points on each side of the stress peak", 8, 2, 16},
+    {"quad_points", "-", "Gauss-Legendre points on each side of the stress peak (4 is within "
+     "0.05 % of 16 on the asset soils)", 4, 2, 16},
     {"rebound", "0/1", "elastic rebound behind the wheel (exit angle > 0)", 1, 0, 1},
     {"slip_sinkage", "0/1", "the soil's slip-sinkage form (digging in)", 1, 0, 1},
     {"bulldozing", "0/1", "lateral sidewall bulldozing (Ishigami 2007)", 1, 0, 1},
@@ -29,14 +30,14 @@ typedef struct Law {
   double pre_sink, pre_zu, pre_pu, unload;
   double k0, Au;   /* unloading line */
   double kappa;    /* unloading slope / secant modulus where the soil gives no line */
+  double lnb;      /* log(b) */
   double dlnk_ds, dn1s_ds; /* how slip-sinkage moves k and n1s with slip [-] */
 } Law;
 
 static double virgin(const Law *L, double z) {
   if (z <= 0) return 0;
-  double p = L->k * pow(z, L->n);
-  if (L->n1s != 0) p *= pow(z / L->b, L->n1s);
-  return p;
+  /* k z^n (z/b)^n1s, as one exponential (cheaper than pow, same to rounding) */
+  return L->k * exp((L->n + L->n1s) * log(z) - L->n1s * L->lnb);
 }
 
 /* slope of the unloading/reloading line from depth z_u and pressure p_u [Pa/m]: Wong's
@@ -63,7 +64,7 @@ static void stress_slopes(const Law *L, double zloc, double sig, double *dz, dou
   *dz = *ds = 0;
   if (!(sig > 0)) return;
   double zv = L->pre_sink + zloc + L->unload;
-  double pv = zv >= L->pre_zu ? virgin(L, zv) : sig;
+  double pv = L->unload > 0 && zv >= L->pre_zu ? virgin(L, zv) : sig;
   double unl = L->unload > 0 ? unload_slope(L, zv, pv) * L->unload : 0;
   if (zv >= L->pre_zu) {
     if (zv > 0) {
@@ -97,6 +98,7 @@ static int bw_slice(const TerraSoil *soil, const double *param, const TerraSlice
 
   Law L;
   L.b = in->b_m;
+  L.lnb = log(in->b_m);
   L.k = soil->kc / in->b_m + soil->kphi;
   L.n = soil->n;
   L.n1s = 0;
@@ -187,8 +189,9 @@ static int bw_slice(const TerraSoil *soil, const double *param, const TerraSlice
         zl = r * (ct - c1);
       } else {
         double u = (th + th2) / (thm + th2), ph = th1 - u * (th1 - thm);
-        zl = r * (cos(ph) - c1);
-        dzl_dthm = -r * sin(ph) * u * (th1 + th2) / (thm + th2);
+        double cp = cos(ph), sp = sqrt(fmax(0.0, 1 - cp * cp)); /* ph in [0, pi/2] */
+        zl = r * (cp - c1);
+        dzl_dthm = -r * sp * u * (th1 + th2) / (thm + th2);
       }
       double sig = stress(&L, zl);
       double tmax = c + sig * tphi;
@@ -210,7 +213,7 @@ static int bw_slice(const TerraSoil *soil, const double *param, const TerraSlice
       Icap += w * tmax;
       /* lateral: j_y = r (1 - s)(theta1 - theta) tan(beta), resisting the lateral motion */
       double jy0 = r * (1 - s) * (th1 - th);
-      double ey = exp(-fabs(jy0 * tb) / Ky);
+      double ey = tb != 0 ? exp(-fabs(jy0 * tb) / Ky) : 1;
       Ity += w * sgb * tmax * (1 - ey);
       Idty += w * tmax * ey * jy0 / Ky;
       if (bull) {

@@ -126,7 +126,8 @@ static int read_soft_ground(SimJsonCtx *c, const SimParams *p, const cJSON *root
   if (s->model[0] && !is_name(s->model)) return sim_json_fail(c, "$.model", "value \"%s\": expected a soil model name", s->model);
   const cJSON *t = cJSON_GetObjectItemCaseSensitive(root, "terrain");
   if (t && !s->soil[0]) return sim_json_fail(c, "$.terrain", "a terrain grid without a soil: expected \"soil\" beside it");
-  s->slices = 4;
+  s->slices = 3; /* for a 0.12 m wheel on a 0.02 m grid: a slice spans two cells (narrower
+                    slices sample the same nodes through the bilinear surface) */
   s->berm_fraction = 0.2;
   s->terrain_cell_m = 0.02;
   s->terrain_length_m = 10;
@@ -140,7 +141,7 @@ static int read_soft_ground(SimJsonCtx *c, const SimParams *p, const cJSON *root
         sim_json_value(c, p, t, "width_m", "$.terrain", 0, 4, SIM_POSITIVE, "m", &s->terrain_width_m) ||
         sim_json_value(c, p, t, "cell_m", "$.terrain", 0, 0.02, SIM_POSITIVE, "m", &s->terrain_cell_m) ||
         sim_json_vec(c, p, t, "centre_m", "$.terrain", 0, 2, centre_dflt, s->terrain_centre) ||
-        sim_json_value(c, p, t, "slices", "$.terrain", 0, 4, SIM_POSITIVE, NULL, &sl) ||
+        sim_json_value(c, p, t, "slices", "$.terrain", 0, 3, SIM_POSITIVE, NULL, &sl) ||
         sim_json_value(c, p, t, "berm_fraction", "$.terrain", 0, 0.2, SIM_UNIT, NULL, &s->berm_fraction))
       return -1;
     if (!(s->terrain_cell_m >= 0.005 && s->terrain_cell_m <= 0.2))

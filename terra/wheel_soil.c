@@ -29,10 +29,10 @@ static int normalize(double v[3]) {
   return 0;
 }
 
-/* depth of the rim point at angle th below the terrain, along the normal (> 0: in the soil) */
+/* depth of the rim point at angle th (cosine ct, sine st) below the terrain, along the normal
+ * (> 0: in the soil) */
 static double gap(const TerraHeightfield *hf, const double ck[3], const double n[3],
-                  const double d[3], double r, double th) {
-  double ct = cos(th), st = sin(th);
+                  const double d[3], double r, double ct, double st) {
   double p[3];
   for (int k = 0; k < 3; k++) p[k] = ck[k] - r * ct * n[k] + r * st * d[k];
   return (terra_hf_height(hf, p[0], p[1]) - p[2]) * n[2];
@@ -40,24 +40,28 @@ static double gap(const TerraHeightfield *hf, const double ck[3], const double n
 
 /* entry angle where the rim meets the surface ahead. The rim is compared with the terrain
  * ahead of the nodes this wheel deforms (theta >= th_min); a shallower entry is found by
- * extending the local surface, as z = gap(th) + r (1 - cos th) holds exactly on a plane. */
+ * extending the local surface, as z = gap(th) + r (1 - cos th) holds exactly on a plane.
+ * Iterates on cos(theta), so that only the answer needs an arc cosine. */
 static double entry_angle(const TerraHeightfield *hf, const double ck[3], const double n[3],
                           const double d[3], double r, double th_min, double guess, int *buried) {
-  double th = guess > th_min ? guess : th_min, th1 = 0;
+  double cmax = cos(th_min), cmin = cos(THETA_MAX);
+  double c = guess > th_min ? cos(guess) : cmax, c1 = 2;
   for (int it = 0; it < 4; it++) {
-    double z = gap(hf, ck, n, d, r, th) + r * (1 - cos(th));
+    double z = gap(hf, ck, n, d, r, c, sqrt(fmax(0.0, 1 - c * c))) + r * (1 - c);
     if (!(z > 0)) return 0;
-    double cz = 1 - z / r;
-    if (cz < cos(THETA_MAX)) {
+    double next = 1 - z / r;
+    if (next < cmin) {
       *buried = 1;
       return THETA_MAX;
     }
-    double next = acos(cz);
-    if (fabs(next - th1) < 1e-7) return next;
-    th1 = next;
-    th = th1 > th_min ? th1 : th_min;
+    if (fabs(next - c1) < 1e-9) { /* cos: 1e-9 is ~0.15 um of rim at r = 0.15 m */
+      c1 = next;
+      break;
+    }
+    c1 = next;
+    c = c1 < cmax ? c1 : cmax;
   }
-  return th1;
+  return acos(c1);
 }
 
 /* the normal of the surface the wheel is about to roll onto: from the terrain just ahead of
@@ -149,6 +153,12 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
   double ds = b / ns;
   double th_min = asin(fmin(0.99, 1.5 * M_SQRT2 * hf->cell_m / r));
   double T = 0, dT = 0, Fy = 0, dFy = 0, cap = 0, fz = 0, fx = 0, rs_sum = 0, kz = 0;
+  TerraSliceIn prev_in;
+  TerraSliceOut prev_out;
+  const TerraSoilEntry *prev_se = NULL;
+  int prev_ok = 0, prev_rc = 0;
+  memset(&prev_in, 0, sizeof prev_in);
+  memset(&prev_out, 0, sizeof prev_out);
   for (int k = 0; k < ns; k++) {
     st->active[k] = 0;
     double y = -0.5 * b + (k + 0.5) * ds;
@@ -199,8 +209,20 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
     else if (k == 0) si.sidewall = -dir;
     si.grouser_count = in->grouser_count;
     si.grouser_height_m = in->grouser_height_m;
+    /* neighbouring slices on even ground see the same inputs: evaluate once */
     TerraSliceOut so;
-    int rc = se->model->slice(&se->soil, se->param, &si, &so);
+    int rc;
+    if (k > 0 && prev_ok && prev_se == se && memcmp(&si, &prev_in, sizeof si) == 0) {
+      so = prev_out;
+      rc = prev_rc;
+    } else {
+      rc = se->model->slice(&se->soil, se->param, &si, &so);
+      prev_in = si;
+      prev_out = so;
+      prev_rc = rc;
+      prev_se = se;
+      prev_ok = 1;
+    }
     if (rc || buried) out->degenerate++;
     if (!(isfinite(so.fz_N) && isfinite(so.fx_N) && isfinite(so.fy_N) &&
           isfinite(so.torque_Nm) && isfinite(so.dtorque_dslip) && isfinite(so.dfy_dtanbeta) &&
@@ -285,10 +307,20 @@ void terra_wheel_deform(TerraHeightfield *hf, const TerraSoilTable *soils,
     if (st->active[k] && st->theta1[k] > th_back) th_back = st->theta1[k];
   /* the nodes behind the lowest point, down to where the rim leaves the rut floor */
   double back = r * sin(th_back) + cell;
+  /* the bounding box of the footprint behind the lowest point: xi in [-back, 0] along d,
+   * eta in [-b/2, b/2] along the axle, around the point under the centre */
   double cx = in->c[0] - r * n[0], cy = in->c[1] - r * n[1];
-  double ext = back + 0.5 * b + cell;
-  int i0 = (int)floor((cx - ext - hf->x0) / cell), i1 = (int)ceil((cx + ext - hf->x0) / cell);
-  int j0 = (int)floor((cy - ext - hf->y0) / cell), j1 = (int)ceil((cy + ext - hf->y0) / cell);
+  double xlo = 1e30, xhi = -1e30, ylo = 1e30, yhi = -1e30;
+  for (int corner = 0; corner < 4; corner++) {
+    double xi = corner & 1 ? -back : 0, eta = corner & 2 ? 0.5 * b : -0.5 * b;
+    double px = cx + xi * d[0] + eta * a[0], py = cy + xi * d[1] + eta * a[1];
+    xlo = fmin(xlo, px);
+    xhi = fmax(xhi, px);
+    ylo = fmin(ylo, py);
+    yhi = fmax(yhi, py);
+  }
+  int i0 = (int)floor((xlo - hf->x0) / cell) - 1, i1 = (int)ceil((xhi - hf->x0) / cell) + 1;
+  int j0 = (int)floor((ylo - hf->y0) / cell) - 1, j1 = (int)ceil((yhi - hf->y0) / cell) + 1;
   if (i0 < 0) i0 = 0;
   if (j0 < 0) j0 = 0;
   if (i1 > hf->nx - 1) i1 = hf->nx - 1;

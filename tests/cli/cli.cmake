@@ -102,3 +102,72 @@ set_tests_properties(
   cli_unknown_rover_flag cli_set_unknown_parameter cli_set_malformed cli_set_bad_value
   cli_cyclic_expression cli_unknown_name cli_run_ok
   PROPERTIES LABELS cli TIMEOUT 120)
+
+# ---- soils, soil models and the wheel test bed -----------------------------------------------
+# fixtures: copies of assets/soils/lete_sand.json and assets/scenarios/mixed_soil.json with one
+# thing broken each; soil files are given to `sim flat_soft --soil FILE`
+set(ROVERLAB_CLI_PLUGINS ${ROVERLAB_PLUGINS_BUILD})
+add_test(NAME cli_soil_negative_kc COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "soil_negative_kc.json: $.parameters.kc.value:" "value -102000" "expected kc >= 0 [N/m^(n+1)]"
+  -- sim flat_soft --soil ${ROVERLAB_CLI_BAD}/soil_negative_kc.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/soil_negative_kc)
+add_test(NAME cli_soil_phi_95 COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "soil_phi_95.json: $.parameters.phi_deg.value:" "value 95" "expected phi_deg in (0, 90) [deg]"
+  -- sim flat_soft --soil ${ROVERLAB_CLI_BAD}/soil_phi_95.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/soil_phi_95)
+add_test(NAME cli_soil_n_zero COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "soil_n_zero.json: $.parameters.n.value:" "value 0" "expected n in (0, 3]"
+  -- sim flat_soft --soil ${ROVERLAB_CLI_BAD}/soil_n_zero.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/soil_n_zero)
+# the same file through the wheel test bed
+add_test(NAME cli_soil_K_zero COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "soil_K_zero.json: $.parameters.K.value:" "value 0" "expected K > 0 [m]"
+  -- wheel --soil ${ROVERLAB_CLI_BAD}/soil_K_zero.json ${ROVERLAB_CLI_ASSETS})
+# a model no plugin folder holds: the message names the soil file and its $.model, the plugin
+# it looked for and the folders it searched
+add_test(NAME cli_soil_unknown_model COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "soil_unknown_model.json: $.model:" "\"no_such_model\"" "no_such_model.so"
+  "searched: " "${ROVERLAB_CLI_PLUGINS}" "ROVERLAB_PLUGIN_PATH"
+  -- sim flat_soft --soil ${ROVERLAB_CLI_BAD}/soil_unknown_model.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/soil_unknown_model)
+add_test(NAME cli_model_flag_unknown COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "--model" "\"no_such_model\"" "no_such_model.so" "searched: " "${ROVERLAB_CLI_PLUGINS}"
+  -- sim flat_soft --model no_such_model ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/model_flag_unknown)
+add_test(NAME cli_soil_flag_missing_file COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "${CMAKE_SOURCE_DIR}/assets/soils/no_such_soil.json: $:" "cannot open the file" "expected a readable JSON file"
+  -- sim flat_soft --soil no_such_soil ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/soil_flag_missing_file)
+add_test(NAME cli_sim_set_model_parameter COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "soil model bekker_wong: --set quad_points=99:" "expected 2 to 16"
+  -- sim flat_soft --set quad_points=99 ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/sim_set_model_parameter)
+add_test(NAME cli_patch_inverted COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "scenario_patch_inverted.json: $.terrain.patches[1].x_m:" "value [3, 2.2]" "expected [low, high] with low < high"
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_patch_inverted.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/patch_inverted)
+add_test(NAME cli_wheel_no_soil COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "roverlab wheel: --soil is required" "a name in assets/soils or a soil file"
+  -- wheel ${ROVERLAB_CLI_ASSETS})
+add_test(NAME cli_wheel_slip_range COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "--slip \"0:2:5\":" "slip 1.5" "expected values in (-0.9, 1]"
+  -- wheel --soil lete_sand --slip 0:2:5 ${ROVERLAB_CLI_ASSETS})
+add_test(NAME cli_wheel_rigid_soil COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "soil hard uses the rigid model" "the test bed needs a soft-soil model"
+  -- wheel --soil hard ${ROVERLAB_CLI_ASSETS})
+add_test(NAME cli_wheel_set_unknown COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "--set no_such" "unknown name" "expected a parameter of soil lete_sand or of model bekker_wong"
+  -- wheel --soil lete_sand --set no_such=1 ${ROVERLAB_CLI_ASSETS})
+
+# ---- soils: good runs ------------------------------------------------------------------------
+# the built plugins are found and listed (each as "NAME  (PATH/NAME.so, ABI N)"), none refused
+add_test(NAME cli_plugins_list COMMAND sh -c
+  "out=$(\"$0\" plugins) || { echo \"roverlab plugins exited with $?\"; exit 1; }
+   printf '%s\\n' \"$out\"
+   for m in rigid bekker_wong bekker_closed; do
+     printf '%s\\n' \"$out\" | grep -q \"^$m  (.*/$m\\.so, ABI \" || { echo \"FAIL: $m not listed\"; exit 1; }
+   done
+   if printf '%s\\n' \"$out\" | grep -q 'not loaded'; then echo 'FAIL: a plugin was refused'; exit 1; fi"
+  $<TARGET_FILE:roverlab>)
+add_test(NAME cli_wheel_csv COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/check_wheel_csv.sh
+  ${ROVERLAB_CLI_OUT}/wheel.csv 1 -- $<TARGET_FILE:roverlab>
+  wheel --soil lete_sand --slip 0.2 --duration 4 ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/wheel.csv)
+
+set_tests_properties(
+  cli_soil_negative_kc cli_soil_phi_95 cli_soil_n_zero cli_soil_K_zero cli_soil_unknown_model
+  cli_model_flag_unknown cli_soil_flag_missing_file cli_sim_set_model_parameter cli_patch_inverted
+  cli_wheel_no_soil cli_wheel_slip_range cli_wheel_rigid_soil cli_wheel_set_unknown
+  cli_plugins_list cli_wheel_csv
+  PROPERTIES LABELS "cli;soil" TIMEOUT 120)

@@ -3,7 +3,10 @@
 # tests/install/consumer.c against it the way a user would: `#include <roverlab/sim.h>` and
 # the flags from the installed pkg-config file, nothing from the source or build tree. Then
 # runs it on the installed assets (flat_hard with the exomars rover, 3 s) and checks what it
-# prints. Exits 0 on success, 1 with a diagnosis on failure, 2 on bad usage.
+# prints. Also checks the soil-contact models: soil_plugin.h and the rigid, bekker_wong and
+# bekker_closed plugins installed, and tests/terra/outoftree/scaled_bekker.c built against the
+# installed soil_plugin.h alone and loaded by the installed executable (roverlab plugins).
+# Exits 0 on success, 1 with a diagnosis on failure, 2 on bad usage.
 # Environment: CC (default cc), KEEP_TMP=1 keeps the temporary prefix.
 set -u
 
@@ -44,6 +47,42 @@ for f in scenarios/flat_hard.json rovers/exomars.json; do
   [ -f "$assets/$f" ] || fail "no $assets/$f installed"
 done
 echo "installed: $pcfile, $libdir/libroverlab.so, $prefix/include/roverlab/sim.h, $assets"
+
+# the soil-contact models: the plugin header and the three built-in plugins, under the libdir
+# (lib, lib64 or lib/<multiarch>) in roverlab/plugins
+[ -f "$prefix/include/roverlab/soil_plugin.h" ] ||
+  fail "no $prefix/include/roverlab/soil_plugin.h installed"
+for m in rigid bekker_wong bekker_closed; do
+  so=$(find "$prefix" -path "$prefix/lib*/roverlab/plugins/$m.so" | head -n 1)
+  [ -n "$so" ] || fail "no plugin $m.so installed under $prefix/lib*/roverlab/plugins"
+done
+plugdir=$(dirname "$so")
+for f in soils/lete_sand.json scenarios/flat_soft.json; do
+  [ -f "$assets/$f" ] || fail "no $assets/$f installed"
+done
+echo "installed: $prefix/include/roverlab/soil_plugin.h, $plugdir/{rigid,bekker_wong,bekker_closed}.so"
+
+# a user's plugin built against the installed header alone (as the header documents it)
+plug=("$cc" -std=c11 -pedantic -Wall -Wextra -Werror -shared -fPIC -I"$prefix/include/roverlab"
+      "$src/tests/terra/outoftree/scaled_bekker.c" -o "$tmp/scaled_bekker.so" -lm)
+if ! "${plug[@]}" >"$tmp/plug.log" 2>&1; then
+  echo "--- ${plug[*]} ---"
+  cat "$tmp/plug.log"
+  fail "an out-of-tree plugin does not build against the installed soil_plugin.h alone"
+fi
+# the installed executable loads it and the installed plugins through ROVERLAB_PLUGIN_PATH
+# (its own built-in folder is the configured prefix's, not this temporary one)
+mkdir -p "$tmp/plugins" && mv -- "$tmp/scaled_bekker.so" "$tmp/plugins/" || fail "cannot move the plugin"
+ROVERLAB_PLUGIN_PATH=$tmp/plugins:$plugdir "$prefix/bin/roverlab" plugins >"$tmp/plugins.out" 2>&1
+rc=$?
+[ $rc -eq 0 ] || { cat "$tmp/plugins.out"; fail "the installed roverlab plugins exited with $rc"; }
+for m in scaled_bekker rigid bekker_wong bekker_closed; do
+  grep -qF -- "$m  ($tmp/" "$tmp/plugins.out" || {
+    cat "$tmp/plugins.out"
+    fail "the installed roverlab plugins does not load $m from $tmp (output above)"
+  }
+done
+echo "ok: a plugin builds against $prefix/include/roverlab/soil_plugin.h alone and loads"
 
 pc() { PKG_CONFIG_PATH=$pcdir pkg-config "$@" roverlab; }
 if ! flags=$(pc --cflags --libs 2>"$tmp/pc.err"); then

@@ -2,3 +2,10 @@
 # paths are relative to tests/ (CMAKE_CURRENT_SOURCE_DIR there)
 roverlab_test(test_soil_load sim/test_soil_load.c)
 add_test(NAME sim_soil_files COMMAND test_soil_load)
+
+# every soil of assets/soils under exomars on flat_soft for 60 s: finite forces and chassis
+# position after every step, never unstable, no storm of degenerate-slice warnings
+roverlab_test(test_soil_soak sim/test_soil_soak.c)
+add_dependencies(test_soil_soak rigid bekker_wong bekker_closed)
+add_test(NAME sim_soil_no_nan_60s COMMAND test_soil_soak)
+set_tests_properties(sim_soil_no_nan_60s PROPERTIES LABELS soil TIMEOUT 120)
