@@ -158,8 +158,8 @@ int cmd_wheel(int argc, char **argv) {
   }
   for (int i = 0; i < nset; i++)
     if (!used[i]) {
-      fprintf(stderr, "roverlab wheel: --set %s: unknown name: expected a parameter of soil %s or of model %s\n",
-              sets[i].name, soils->soil[0].name, soils->table.e[0].model->name);
+      fprintf(stderr, "roverlab wheel: --set %s=%g: unknown name: expected a parameter of soil %s or of model %s\n",
+              sets[i].name, sets[i].value, soils->soil[0].name, soils->table.e[0].model->name);
       sim_soils_free(soils);
       return EXIT_BAD_INPUT;
     }

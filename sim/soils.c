@@ -33,7 +33,14 @@ static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req
     return -1;
   const char *model = s->model;
   if (req->model && *req->model && strcmp(s->model, "rigid") != 0) model = req->model;
-  if (terra_model_open(&set->model[i], model, req->plugin_dirs, err, err_size)) return -1;
+  char merr[1536];
+  if (terra_model_open(&set->model[i], model, req->plugin_dirs, merr, sizeof merr)) {
+    if (model == req->model)
+      snprintf(err, err_size, "--model \"%s\": %s", model, merr);
+    else
+      snprintf(err, err_size, "%s: $.model: value \"%s\": %s", s->file, model, merr);
+    return -1;
+  }
   set->n++;
   TerraSoilEntry *e = &set->table.e[i];
   memcpy(e->name, s->name, sizeof e->name);
@@ -54,8 +61,10 @@ static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req
       const TerraParamInfo *p = &e->model->param[pi];
       double v = req->ovr[k].value;
       if (!(v >= p->lo && v <= p->hi)) {
-        snprintf(err, err_size, "soil model %s: --set %s=%g: expected %g to %g %s", e->model->name,
-                 p->name, v, p->lo, p->hi, p->unit);
+        int unitless = !p->unit || !*p->unit || strcmp(p->unit, "-") == 0;
+        snprintf(err, err_size, "soil model %s: --set %s=%g: expected %g to %g%s%s",
+                 e->model->name, p->name, v, p->lo, p->hi, unitless ? "" : " ",
+                 unitless ? "" : p->unit);
         return -1;
       }
       e->param[pi] = v;

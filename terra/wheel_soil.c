@@ -38,6 +38,14 @@ static double gap(const TerraHeightfield *hf, const double ck[3], const double n
   return (terra_hf_height(hf, p[0], p[1]) - p[2]) * n[2];
 }
 
+/* the surface height under the slice's lowest point, along n above that point (<= 0 when the
+ * wheel is clear of it) */
+static double gap_surface(const TerraHeightfield *hf, const double ck[3], const double n[3],
+                          double r) {
+  double zero[3] = {0, 0, 0};
+  return gap(hf, ck, n, zero, r, 1, 0);
+}
+
 /* entry angle where the rim meets the surface ahead. The rim is compared with the terrain
  * ahead of the nodes this wheel deforms (theta >= th_min); a shallower entry is found by
  * extending the local surface, as z = gap(th) + r (1 - cos th) holds exactly on a plane.
@@ -167,7 +175,23 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
     if (sid >= soils->n) sid = 0;
     const TerraSoilEntry *se = &soils->e[sid];
     int buried = 0;
-    double th1 = entry_angle(hf, ck, n, d, r, th_min, st->theta1[k], &buried);
+    double th_prev = st->theta1[k];
+    double th1 = entry_angle(hf, ck, n, d, r, th_min, th_prev, &buried);
+    /* the surface the wheel is pressed into, as a height along n above its lowest point.
+     * Where the surface ahead falls away (the wheel reaching a rut or a pit) the soil under
+     * the wheel still carries it until it has rolled a contact length on: the reference
+     * falls with the travel, not at once. Where it rises, the wheel meets it at once. */
+    double nz = n[2] > 0.2 ? n[2] : 0.2;
+    double bottom = ck[2] - r * n[2]; /* world height of the lowest rim point */
+    double surf = bottom + (th1 > 0 ? r * (1 - cos(th1)) : gap_surface(hf, ck, n, r)) / nz;
+    if (st->surf_valid[k] && surf < st->surf[k]) {
+      double Lc = r * sin(th_prev > 0.05 ? th_prev : 0.05) + hf->cell_m;
+      surf = st->surf[k] + (surf - st->surf[k]) * fmin(1.0, travel / Lc);
+      double z = (surf - bottom) * nz;
+      if (z > 0 && z < r * (1 - cos(THETA_MAX))) th1 = acos(1 - z / r);
+    }
+    st->surf[k] = surf;
+    st->surf_valid[k] = 1;
     st->theta1[k] = th1;
     if (se->model->flags & TERRA_MODEL_RIGID) {
       if (th1 > 0) out->rigid_slices++;
@@ -223,13 +247,17 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
       prev_se = se;
       prev_ok = 1;
     }
-    if (rc || buried) out->degenerate++;
-    if (!(isfinite(so.fz_N) && isfinite(so.fx_N) && isfinite(so.fy_N) &&
-          isfinite(so.torque_Nm) && isfinite(so.dtorque_dslip) && isfinite(so.dfy_dtanbeta) &&
-          isfinite(so.shear_cap_N) && isfinite(so.rebound_m) && isfinite(so.sinkage_m))) {
-      out->degenerate++;
-      continue;
-    }
+    int finite = isfinite(so.fz_N) && isfinite(so.fx_N) && isfinite(so.fy_N) &&
+                 isfinite(so.torque_Nm) && isfinite(so.dtorque_dslip) &&
+                 isfinite(so.dfy_dtanbeta) && isfinite(so.shear_cap_N) &&
+                 isfinite(so.rebound_m) && isfinite(so.sinkage_m);
+    /* a degenerate slice (buried past the model's arc, a wall, a non-finite result) is one
+     * warning when it starts, not one per step while it lasts */
+    int degen = rc || buried || !finite;
+    if (degen) out->degenerate++;
+    if (degen && !st->degenerate[k]) st->warnings++;
+    st->degenerate[k] = degen;
+    if (!finite) continue;
     st->active[k] = 1;
     for (int q = 0; q < 3; q++) { /* the rim's lowest point */
       double pq = ck[q] - r * n[q];
@@ -251,7 +279,6 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
     rs_sum += so.shear_radius_m > 0 ? so.shear_radius_m : r;
     if (so.sinkage_m > out->sinkage_m) out->sinkage_m = so.sinkage_m;
   }
-  st->warnings += out->degenerate;
   if (!out->soil_slices) return;
 
   double rs = rs_sum / out->soil_slices;

@@ -52,10 +52,14 @@ typedef struct TerraWheelState {
   double last_c[3];
   double z_peak[TERRA_MAX_SLICES];      /* deepest local sinkage in this contact [m] */
   double theta1[TERRA_MAX_SLICES];
+  double surf[TERRA_MAX_SLICES];        /* reference surface the slice is pressed into [m] */
+  int surf_valid[TERRA_MAX_SLICES];
   int active[TERRA_MAX_SLICES];         /* slice in soil contact this step */
   double rebound[TERRA_MAX_SLICES];     /* [m] */
   double sigma[TERRA_MAX_SLICES];       /* peak stress [Pa] */
-  long warnings;                        /* degenerate slices so far */
+  int degenerate[TERRA_MAX_SLICES];     /* slice degenerate in the last step */
+  long warnings;                        /* degenerate episodes so far (a slice turning
+                                           degenerate counts once) */
 } TerraWheelState;
 
 typedef struct TerraWheelOut {

@@ -63,7 +63,9 @@ if ! problems=$(awk -F, -v rows="$rows" '
     if (NF != nf) { printf "row %d has %d fields, the header %d\n", n, NF, nf; bad = 1; next }
     for (i = 1; i <= NF; i++) {
       if ($i == "" && i > 8) continue
-      if (!number($i)) { printf "row %d, column %d: \"%s\" is not a finite number\n", n, i, $i; bad = 1 }
+      if (number($i)) continue
+      printf "row %d, column %d: \"%s\" is not a finite number\n", n, i, $i
+      bad = 1
     }
   }
   END {

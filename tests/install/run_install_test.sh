@@ -60,7 +60,8 @@ plugdir=$(dirname "$so")
 for f in soils/lete_sand.json scenarios/flat_soft.json; do
   [ -f "$assets/$f" ] || fail "no $assets/$f installed"
 done
-echo "installed: $prefix/include/roverlab/soil_plugin.h, $plugdir/{rigid,bekker_wong,bekker_closed}.so"
+echo "installed: $prefix/include/roverlab/soil_plugin.h," \
+  "$plugdir/{rigid,bekker_wong,bekker_closed}.so"
 
 # a user's plugin built against the installed header alone (as the header documents it)
 plug=("$cc" -std=c11 -pedantic -Wall -Wextra -Werror -shared -fPIC -I"$prefix/include/roverlab"
@@ -72,7 +73,8 @@ if ! "${plug[@]}" >"$tmp/plug.log" 2>&1; then
 fi
 # the installed executable loads it and the installed plugins through ROVERLAB_PLUGIN_PATH
 # (its own built-in folder is the configured prefix's, not this temporary one)
-mkdir -p "$tmp/plugins" && mv -- "$tmp/scaled_bekker.so" "$tmp/plugins/" || fail "cannot move the plugin"
+mkdir -p "$tmp/plugins" && mv -- "$tmp/scaled_bekker.so" "$tmp/plugins/" ||
+  fail "cannot move the plugin into $tmp/plugins"
 ROVERLAB_PLUGIN_PATH=$tmp/plugins:$plugdir "$prefix/bin/roverlab" plugins >"$tmp/plugins.out" 2>&1
 rc=$?
 [ $rc -eq 0 ] || { cat "$tmp/plugins.out"; fail "the installed roverlab plugins exited with $rc"; }

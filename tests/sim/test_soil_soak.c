@@ -3,7 +3,9 @@
  * early): after every step the wheels' soil forces and the chassis position are finite and
  * the run is never unstable, and the soil contact does not flag a storm of degenerate slices
  * (fewer than 1 % of the slice evaluations). mars_simulant is too soft for this rover (the
- * model says it cannot tow itself), so it may end stuck, but never unstable or NaN. */
+ * model says it cannot tow itself), so it may end stuck, but never unstable or NaN.
+ *
+ *   test_soil_soak [SOIL...]    the given soils (names or files) instead of all seven */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -12,7 +14,7 @@
 #include "ensure.h"
 #include "testutil.h"
 
-static const char *const k_soils[] = {"lete_sand",     "dry_sand",     "clayey_soil", "lunar_nominal",
+static const char *const k_soils[] = {"lete_sand",    "dry_sand",      "clayey_soil", "lunar_nominal",
                                       "toyoura_sand", "mars_simulant", "hard"};
 
 #define SOAK_S 60.0
@@ -32,7 +34,7 @@ static double soak(const SimRover *rv, const char *soil) {
   SimRun *run = tu_run(rv, sc, &opt);
   int nw = sim_rover_wheel_count(rv);
   long bad_forces = 0, bad_pos = 0, unstable = 0;
-  double first_bad_t = -1;
+  double first_bad_t = -1, first_warning_t = -1;
   SimOutcome o = SIM_RUNNING;
   while (o == SIM_RUNNING) {
     o = sim_run_step(run);
@@ -53,6 +55,9 @@ static double soak(const SimRover *rv, const char *soil) {
       ok = 0;
     }
     if (!ok && first_bad_t < 0) first_bad_t = run->t;
+    if (first_warning_t < 0)
+      for (int w = 0; w < nw; w++)
+        if (run->wst[w].warnings > 0) first_warning_t = run->t;
   }
   clock_gettime(CLOCK_MONOTONIC, &t1);
   double wall = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
@@ -67,9 +72,12 @@ static double soak(const SimRover *rv, const char *soil) {
          soil, sim_outcome_name(o), run->t, m->max_sinkage_m, m->mean_slip, warnings,
          100 * share, evals, m->real_time_factor, o == SIM_UNSTABLE ? ": " : "",
          o == SIM_UNSTABLE ? m->reason : "");
+  if (warnings)
+    printf("  first warning at t = %.3f s; max sinkage %.2f wheel radii\n", first_warning_t,
+           m->max_sinkage_m / run->win[0].r_m);
   if (bad_forces || bad_pos)
-    printf("  %ld non-finite wheel results, %ld non-finite chassis positions, first at t = %.3f s\n",
-           bad_forces, bad_pos, first_bad_t);
+    printf("  %ld non-finite wheel results, %ld non-finite chassis positions, first at "
+           "t = %.3f s\n", bad_forces, bad_pos, first_bad_t);
   ENSURE(unstable == 0);
   ENSURE(o != SIM_UNSTABLE);
   ENSURE(bad_forces == 0);

@@ -92,10 +92,11 @@ static void check_builtin(void) {
     ENSURE(strcmp(m->name, "bekker_wong") == 0 && ends_with(tm.path, "/bekker_wong.so"));
     ENSURE(m->abi_version == TERRA_SOIL_ABI_VERSION);
     ENSURE(!(m->flags & TERRA_MODEL_RIGID) && m->slice != NULL);
-    const char *names[] = {"quad_points", "rebound", "slip_sinkage", "bulldozing", "grousers"};
-    const double dflt[] = {8, 1, 1, 1, 1};
+    const char *names[] = {"quad_points", "rebound", "slip_sinkage", "bulldozing", "grousers",
+                           "unload_ratio"};
+    const double dflt[] = {4, 1, 1, 1, 1, 25};
     ENSURE(m->nparam == 6);
-    for (int i = 0; i < 5 && i < m->nparam; i++) {
+    for (int i = 0; i < 6 && i < m->nparam; i++) {
       ENSURE(strcmp(m->param[i].name, names[i]) == 0);
       ENSURE(terra_model_param_index(m, names[i]) == i);
       ENSURE(m->param[i].dflt == dflt[i]);
@@ -104,7 +105,7 @@ static void check_builtin(void) {
     ENSURE(terra_model_param_index(m, "no_such_parameter") == -1);
     double v[TERRA_MODEL_MAX_PARAM];
     terra_model_param_defaults(m, v);
-    ENSURE(v[0] == 8 && v[4] == 1);
+    ENSURE(v[0] == 4 && v[4] == 1);
     /* it computes: a whole LETE wheel at theta1 0.2 rad carries a load and shears at s 0.2 */
     TerraSoil soil = lete_sand();
     TerraSliceIn in = slice_in(0.2, 0.2, 0);
