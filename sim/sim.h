@@ -116,12 +116,33 @@ typedef enum SimOutcome {
 } SimOutcome;
 const char *sim_outcome_name(SimOutcome o);
 
-struct SimSoilSet;
+/* ---- soils ---------------------------------------------------------------------------- */
+/* the soils a scenario's terrain uses, each with its soil-contact model (a plugin) */
+typedef struct SimSoilSet SimSoilSet;
+
+/* what to load: soil files are "<assets>/soils/<name>.json" unless the name is a path */
+typedef struct SimSoilRequest {
+  const char *assets_dir;
+  const char *const *plugin_dirs;  /* NULL-terminated folders searched for models, in order */
+  const char *soil;                /* replaces the scenario's base soil when not NULL/"" */
+  const char *model;               /* replaces every soft soil's model when not NULL/"" */
+  int textbook;                    /* the classic steady-state solution: no rebound, no
+                                      slip-sinkage, no bulldozing, no grousers, no berm */
+  const SimOverride *ovr;          /* soil and model parameters by name */
+  int novr;
+  int *used;                       /* flags the overrides applied (may be NULL) */
+} SimSoilRequest;
+
+/* loads the soils the scenario names (NULL scenario: only req->soil). returns NULL with err on
+ * a bad soil file, an unknown or refused model, a model parameter out of its bounds. */
+SimSoilSet *sim_soils_load(const SimScenario *sc, const SimSoilRequest *req, char *err,
+                           size_t err_size);
+void sim_soils_free(SimSoilSet *set);
 
 typedef struct SimRunOptions {
   FILE *telemetry;        /* CSV stream, or NULL for none */
   int lock_passive;       /* passive joints held rigid (tests) */
-  const struct SimSoilSet *soils; /* the scenario's soils (soils.h); required when it has one */
+  const SimSoilSet *soils; /* the scenario's soils (sim_soils_load); required when it has one */
 } SimRunOptions;
 
 #define SIM_MAX_WHEEL_METRICS 8

@@ -1,4 +1,4 @@
-/* fuzz_loaders.c - libFuzzer target for the rover and scenario loaders: any bytes must give
+/* fuzz_loaders.c - libFuzzer target for the rover, scenario and soil loaders: any bytes must give
  * either a loaded model or NULL with a one-line message, never a crash, leak or overrun.
  *
  *   clang -g -O1 -fsanitize=fuzzer,address,undefined -D_DEFAULT_SOURCE -std=c11 \
@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "sim.h"
+#include "soil.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -66,6 +67,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   SimScenario *s = sim_scenario_load_text("fuzz.json", text, size, ovr, 1, used, err, sizeof err);
   if (s) sim_scenario_free(s);
   else check_message(err, sizeof err);
+
+  err[0] = 0;
+  SimSoil soil;
+  if (sim_soil_load_text("fuzz.json", text, size, &soil, err, sizeof err) == 0) {
+    if (sim_soil_set(&soil, "phi_deg", 30, err, sizeof err) < 0) check_message(err, sizeof err);
+  } else {
+    check_message(err, sizeof err);
+  }
 
   free(text);
   return 0;
