@@ -323,7 +323,12 @@ static int out_of_tree(void) {
     lin.a0 = lin.a1 = 0;
     lin.c_Pa = 0;
     lin.phi_rad = 0;
-    const double textbook[5] = {16, 0, 0, 0, 0};
+    /* the model reads nparam values: start from its defaults */
+    double textbook[TERRA_MODEL_MAX_PARAM];
+    terra_model_param_defaults(bw.m, textbook);
+    const char *off[] = {"rebound", "slip_sinkage", "bulldozing", "grousers"};
+    for (int q = 0; q < 4; q++) textbook[terra_model_param_index(bw.m, off[q])] = 0;
+    textbook[terra_model_param_index(bw.m, "quad_points")] = 16;
     TerraSliceOut ow, os;
     bw.m->slice(&lin, textbook, &in, &ow);
     sb.m->slice(&lin, p1, &in, &os);
