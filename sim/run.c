@@ -488,7 +488,7 @@ static void apply_controls(SimRun *run) {
     /* a PI speed loop on the wheel's rate relative to its carrier, bounded by the motor's
      * torque-speed curve: linear from the stall torque to zero at the no-load speed when
      * motoring, the stall torque when braking. The integral stops growing while the
-     * torque is saturated (anti-windup). The torque is applied to the wheel and, reversed,
+     * torque is saturated (anti-windup, below). The torque is applied to the wheel and, reversed,
      * to its carrier; it is exactly the torque the power metric integrates. */
     double w_cmd = v_cmd / rv->wheel[w].radius_m;
     if (w_cmd > j->act_speed_rad_s) w_cmd = j->act_speed_rad_s;
@@ -497,9 +497,19 @@ static void apply_controls(SimRun *run) {
     double tau = j->act_kp * e + run->w_integral[w] + j->act_ki * e * run->sc->dt_s;
     double lim = j->act_torque_Nm;
     if (tau * omega > 0) lim *= fmax(0.0, 1.0 - fabs(omega) / j->act_speed_rad_s);
-    if (tau > lim) tau = lim;
-    else if (tau < -lim) tau = -lim;
-    else run->w_integral[w] += j->act_ki * e * run->sc->dt_s;
+    /* conditional integration: the integral grows while the torque is within its limit, and
+     * while saturated only in the direction that brings it back (else a wheel over-sped past
+     * the no-load speed, where the limit is 0, would hold a wound-up integral for ever) */
+    double di = j->act_ki * e * run->sc->dt_s;
+    if (tau > lim) {
+      tau = lim;
+      if (e < 0) run->w_integral[w] += di;
+    } else if (tau < -lim) {
+      tau = -lim;
+      if (e > 0) run->w_integral[w] += di;
+    } else {
+      run->w_integral[w] += di;
+    }
     run->w_cmd_torque[w] = tau;
     dJointAddHingeTorque(id, tau);
   }

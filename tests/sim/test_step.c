@@ -1,5 +1,8 @@
 /* test_step.c - step climbing on hard ground with mu = 1.0: rocker_bogie climbs a step of one
- * wheel diameter and is stuck at 2.5 diameters (the rocker-bogie limit is about 2 diameters). */
+ * wheel diameter and is stuck at 2.5 diameters (the rocker-bogie limit is about 2 diameters).
+ * After the climb the wheels hold the commanded speed again: a speed loop wound up against
+ * the step must not leave the rover coasting faster than commanded. */
+#include <math.h>
 #include <stdio.h>
 
 #include "ensure.h"
@@ -14,6 +17,17 @@ static SimOutcome climb(const char *family, double diameters, double *dist) {
   SimOutcome out = sim_run_to_end(run);
   const SimMetrics *m = sim_run_metrics(run);
   *dist = m->distance_m;
+  if (out == SIM_COMPLETED) {
+    /* the run ends at the goal, 1.5 m past the step: the last 0.5 m are on the upper level */
+    printf("  mean speed %.4f m/s over the run, commanded %.4f m/s\n", m->mean_speed_m_s,
+           sc->speed_m_s);
+    ENSURE(m->mean_speed_m_s <= 1.02 * sc->speed_m_s);
+    const dReal *v = dBodyGetLinearVel(run->body[0]);
+    double speed = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    printf("  chassis speed at the goal %.4f m/s\n", speed);
+    /* 10 %: the speed loop's ripple on rigid ground is a few per cent */
+    ENSURE_NEAR(speed, sc->speed_m_s, 0.1 * sc->speed_m_s);
+  }
   printf("%s, step %.3f m (%.1f wheel diameters): %s after %.1f s, %.3f m (%s)\n", family,
          diameters * d, diameters, sim_outcome_name(out), m->sim_time_s, m->distance_m, m->reason);
   sim_run_free(run);
