@@ -20,6 +20,7 @@ void usage_sim(FILE *f) {
         "  --soil S           soil (assets/soils name or file) for the whole terrain: makes a\n"
         "                     rigid-ground scenario soft\n"
         "  --model M          soil-contact model for the soft soils (see roverlab plugins)\n"
+        "  --variant K        instance K of the scenario's variations (roverlab scenarios F)\n"
         "  --set name=value   override a design parameter of the rover, a parameter of the\n"
         "                     scenario (e.g. step_height, slope_deg), of the soil (kphi, n,\n"
         "                     phi_deg...) or of its model (rebound...); repeatable\n"
@@ -36,6 +37,7 @@ void usage_sim(FILE *f) {
 int cmd_sim(int argc, char **argv) {
   const char *scenario = NULL, *rover = NULL, *out = NULL, *assets_flag = NULL;
   const char *soil = NULL, *model = NULL;
+  int variant = 0;
   double duration = 0, speed = -1, dt = 0, hz = 0;
   int quiet = 0;
   SimOverride sets[MAX_SETS];
@@ -48,7 +50,8 @@ int cmd_sim(int argc, char **argv) {
                 strcmp(a, "--duration") == 0 || strcmp(a, "--speed") == 0 ||
                 strcmp(a, "--dt") == 0 || strcmp(a, "--out") == 0 ||
                 strcmp(a, "--telemetry-hz") == 0 || strcmp(a, "--assets") == 0 ||
-                strcmp(a, "--soil") == 0 || strcmp(a, "--model") == 0;
+                strcmp(a, "--soil") == 0 || strcmp(a, "--model") == 0 ||
+                strcmp(a, "--variant") == 0;
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
       usage_sim(stdout);
       return 0;
@@ -60,6 +63,15 @@ int cmd_sim(int argc, char **argv) {
     if (strcmp(a, "--rover") == 0) rover = argv[++i];
     else if (strcmp(a, "--soil") == 0) soil = argv[++i];
     else if (strcmp(a, "--model") == 0) model = argv[++i];
+    else if (strcmp(a, "--variant") == 0) {
+      double k;
+      if (cli_flag_number(a, argv[++i], &k)) return EXIT_BAD_INPUT;
+      if (k != (int)k || k > 100000) {
+        fprintf(stderr, "roverlab sim: --variant \"%s\": expected a whole number from 1\n", argv[i]);
+        return EXIT_BAD_INPUT;
+      }
+      variant = (int)k;
+    }
     else if (strcmp(a, "--out") == 0) out = argv[++i];
     else if (strcmp(a, "--assets") == 0) assets_flag = argv[++i];
     else if (strcmp(a, "--set") == 0) {
@@ -102,7 +114,7 @@ int cmd_sim(int argc, char **argv) {
     return EXIT_BAD_INPUT;
   }
   int used[MAX_SETS] = {0};
-  SimScenario *sc = sim_scenario_load(spath, sets, nset, used, err, sizeof err);
+  SimScenario *sc = sim_scenario_load_variant(spath, variant, sets, nset, used, err, sizeof err);
   if (!sc) {
     fprintf(stderr, "roverlab sim: %s\n", err);
     return EXIT_BAD_INPUT;
@@ -166,6 +178,7 @@ int cmd_sim(int argc, char **argv) {
   /* outputs */
   char outdir[1024], tpath[1100], mpath[1100];
   if (out) snprintf(outdir, sizeof outdir, "%s", out);
+  else if (sc->variant) snprintf(outdir, sizeof outdir, "runs/%s_%d", sc->name, sc->variant);
   else snprintf(outdir, sizeof outdir, "runs/%s", sc->name);
   if (cli_mkdir_p(outdir)) {
     fprintf(stderr, "roverlab sim: --out %s: cannot create the folder (%s)\n", outdir, strerror(errno));
@@ -206,7 +219,13 @@ int cmd_sim(int argc, char **argv) {
     }
     if (m->outcome == SIM_UNSTABLE) rc = 1;
     if (!quiet) {
-      printf("%s on %s: %s (%s)\n", sim_rover_family(rv), sc->name, sim_outcome_name(m->outcome), m->reason);
+      char vtext[512] = "";
+      if (sc->variant) {
+        char vt[480];
+        sim_scenario_variant_text(sc, sc->variant, vt, sizeof vt);
+        snprintf(vtext, sizeof vtext, " variant %d (%s)", sc->variant, vt);
+      }
+      printf("%s on %s%s: %s (%s)\n", sim_rover_family(rv), sc->name, vtext, sim_outcome_name(m->outcome), m->reason);
       printf("  mass %.1f kg, distance %.3f m in %.1f s, avg power %.3f W, static stability %.1f deg, force-angle min %.1f N m\n",
              m->mass_kg, m->distance_m, m->sim_time_s, m->avg_power_W, m->static_stability_deg, m->force_angle_min);
       if (sc->soil[0])

@@ -22,6 +22,8 @@ int cli_flag_real(const char *cmd, const char *flag, const char *text, double *o
 int cmd_sim(int argc, char **argv);
 int cmd_wheel(int argc, char **argv);
 int cmd_plugins(int argc, char **argv);
+int cmd_scenarios(int argc, char **argv);
+void usage_scenarios(FILE *f);
 void usage_sim(FILE *f);
 void usage_wheel(FILE *f);
 void usage_plugins(FILE *f);

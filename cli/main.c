@@ -12,6 +12,7 @@ static void usage_main(FILE *f) {
         "  sim [SCENARIO]   one headless run: telemetry.csv and metrics.json\n"
         "  wheel --soil S   the single-wheel test bed: drawbar pull and torque against slip\n"
         "  plugins          the soil-contact models found, with their parameters\n"
+        "  scenarios [F]    the scenarios and their numbered variants\n"
         "  help COMMAND     the options of a command\n\n"
         "SCENARIO and --rover take a name from the assets folder or a path to a JSON file.\n"
         "exit codes: 0 success, 1 failed run, 2 bad usage or bad input.\n",
@@ -36,12 +37,14 @@ int main(int argc, char **argv) {
     if (argc > 2 && strcmp(argv[2], "sim") == 0) usage_sim(stdout);
     else if (argc > 2 && strcmp(argv[2], "wheel") == 0) usage_wheel(stdout);
     else if (argc > 2 && strcmp(argv[2], "plugins") == 0) usage_plugins(stdout);
+    else if (argc > 2 && strcmp(argv[2], "scenarios") == 0) usage_scenarios(stdout);
     else usage_main(stdout);
     return 0;
   }
   if (strcmp(cmd, "sim") == 0) return cmd_sim(argc - 2, argv + 2);
   if (strcmp(cmd, "wheel") == 0) return cmd_wheel(argc - 2, argv + 2);
   if (strcmp(cmd, "plugins") == 0) return cmd_plugins(argc - 2, argv + 2);
+  if (strcmp(cmd, "scenarios") == 0) return cmd_scenarios(argc - 2, argv + 2);
   fprintf(stderr, "roverlab: unknown command \"%s\"\n", cmd);
   usage_main(stderr);
   return EXIT_BAD_INPUT;

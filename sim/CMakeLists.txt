@@ -8,4 +8,4 @@ target_compile_options(roverlab_sim PRIVATE ${ROVERLAB_WARNINGS})
 add_library(roverlab_static STATIC $<TARGET_OBJECTS:roverlab_terra> $<TARGET_OBJECTS:roverlab_sim>)
 target_include_directories(roverlab_static PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_SOURCE_DIR}/terra ${MATHEVAL_INCLUDE})
-target_link_libraries(roverlab_static PUBLIC PkgConfig::ODE PkgConfig::CJSON ${MATHEVAL_LIB} ${M_LIB} ${CMAKE_DL_LIBS})
+target_link_libraries(roverlab_static PUBLIC PkgConfig::ODE PkgConfig::CJSON PkgConfig::PNG ${MATHEVAL_LIB} ${QHULL_R_LIB} ${M_LIB} ${CMAKE_DL_LIBS})

@@ -30,6 +30,12 @@ int sim_metrics_write_json(const SimMetrics *m, const SimRover *r, const SimScen
   cJSON_AddStringToObject(o, "reason", m->reason);
   cJSON_AddStringToObject(o, "rover", r->family);
   cJSON_AddStringToObject(o, "scenario", s->name);
+  if (s->variant) {
+    char vt[512];
+    sim_scenario_variant_text(s, s->variant, vt, sizeof vt);
+    cJSON_AddNumberToObject(o, "variant", s->variant);
+    cJSON_AddStringToObject(o, "variant_values", vt);
+  }
   cJSON_AddNumberToObject(o, "mass_kg", m->mass_kg);
   cJSON_AddNumberToObject(o, "avg_power_W", m->avg_power_W);
   cJSON_AddNumberToObject(o, "energy_J", m->energy_J);
@@ -44,6 +50,16 @@ int sim_metrics_write_json(const SimMetrics *m, const SimRover *r, const SimScen
     cJSON_AddStringToObject(o, "soil", s->soil);
     cJSON_AddNumberToObject(o, "soil_warnings", (double)m->soil_warnings);
   }
+  /* contact-state transitions summed over the wheels, "from->to": count */
+  cJSON *tr = cJSON_AddObjectToObject(o, "contact_transitions");
+  for (int a = 0; a < 5; a++)
+    for (int b = 0; b < 5; b++)
+      if (m->contact_transitions[a][b]) {
+        char key[40];
+        snprintf(key, sizeof key, "%s->%s", sim_contact_state_name(a), sim_contact_state_name(b));
+        cJSON_AddNumberToObject(tr, key, (double)m->contact_transitions[a][b]);
+      }
+  if (m->nstones) cJSON_AddNumberToObject(o, "stones", m->nstones);
   if (m->ndrawbar > 0) {
     /* the drawbar pull curve: per load stage, means over its second half */
     cJSON *db = cJSON_AddArrayToObject(o, "drawbar_pull");

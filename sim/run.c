@@ -107,23 +107,72 @@ static void start_transform(SimRun *run) {
   double cy = cos(sc->start_yaw_rad), sy = sin(sc->start_yaw_rad);
   double Ryaw[9] = {cy, -sy, 0, sy, cy, 0, 0, 0, 1};
   double Rg[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  if (sc->ground.type == TERRA_GROUND_SLOPE) {
-    double a = sc->ground.slope_rad, ca = cos(a), sa = sin(a);
+  double x = sc->start[0], y = sc->start[1];
+  double pitch = 0;
+  if (sc->ground.type == TERRA_GROUND_SLOPE) pitch = sc->ground.slope_rad;
+  if (sc->ground.type == TERRA_GROUND_DOWNHILL && x < sc->ground.step_x_m)
+    pitch = -sc->ground.slope_rad;
+  if (pitch != 0) {
+    double ca = cos(pitch), sa = sin(pitch);
     double Rs[9] = {ca, 0, -sa, 0, 1, 0, sa, 0, ca};
     memcpy(Rg, Rs, sizeof Rg);
   }
   mat_mul(Rg, Ryaw, run->R0);
-  double x = sc->start[0], y = sc->start[1];
   terra_ground_normal(&sc->ground, x, y, run->up0);
   double h = terra_ground_height(&sc->ground, x, y);
+  if (run->hf && sc->relief != SIM_RELIEF_NONE) {
+    /* on relief: above the highest ground under the rover's footprint (it drops onto it) */
+    const double R = 0.8; /* [m] more than the half-length of the default rovers */
+    for (double dx = -R; dx <= R; dx += run->hf->cell_m)
+      for (double dy = -R; dy <= R; dy += run->hf->cell_m) {
+        double hh = terra_hf_height(run->hf, x + dx, y + dy) - terra_ground_height(&sc->ground, x + dx, y + dy);
+        if (hh + terra_ground_height(&sc->ground, x, y) > h) h = hh + terra_ground_height(&sc->ground, x, y);
+      }
+  }
   run->t0[0] = x + sc->start[2] * run->up0[0];
   run->t0[1] = y + sc->start[2] * run->up0[1];
   run->t0[2] = h + sc->start[2] * run->up0[2];
 }
 
+/* ODE's heightfield samples: local x along world x, local z along world -y, heights along
+ * local y (the geom is rotated so that local y is world z); read live from the grid */
+static dReal hf_sample(void *ud, int x, int z) {
+  const TerraHeightfield *hf = ud;
+  return hf->h[(size_t)(hf->ny - 1 - z) * hf->nx + x];
+}
+
+/* the relief, edges or downhill of the ground are in the grid only: the rigid collision
+ * surface is then ODE's heightfield over it */
+static int ground_needs_grid(const SimScenario *sc) {
+  return sc->relief != SIM_RELIEF_NONE || sc->ground.step_edge_m > 0 ||
+         sc->ground.type == TERRA_GROUND_DOWNHILL;
+}
+
 static void build_ground(SimRun *run) {
   const TerraGround *g = &run->sc->ground;
   run->nground = 0;
+  if (run->hf && ground_needs_grid(run->sc)) {
+    const TerraHeightfield *hf = run->hf;
+    size_t nn = (size_t)hf->nx * hf->ny;
+    double lo = 1e30, hi = -1e30;
+    for (size_t k = 0; k < nn; k++) {
+      lo = fmin(lo, hf->h[k]);
+      hi = fmax(hi, hf->h[k]);
+    }
+    run->hf_data = dGeomHeightfieldDataCreate();
+    double w = (hf->nx - 1) * hf->cell_m, d = (hf->ny - 1) * hf->cell_m;
+    dGeomHeightfieldDataBuildCallback(run->hf_data, run->hf, hf_sample, w, d, hf->nx, hf->ny, 1.0,
+                                      0.0, 1.0, 0);
+    /* deformation moves heights within a wheel's radius or so of where they were */
+    dGeomHeightfieldDataSetBounds(run->hf_data, lo - 1.0, hi + 1.0);
+    run->hf_top = hi; /* rigid relief does not rise; soft soil rises by its deposits only */
+    dGeomID geom = dCreateHeightfield(0, run->hf_data, 1);
+    dMatrix3 R = {1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0};
+    dGeomSetRotation(geom, R);
+    dGeomSetPosition(geom, hf->x0 + 0.5 * w, hf->y0 + 0.5 * d, 0);
+    run->ground[run->nground++] = geom;
+    return;
+  }
   if (g->type == TERRA_GROUND_SLOPE) {
     run->ground[run->nground++] = dCreatePlane(0, -sin(g->slope_rad), 0, cos(g->slope_rad), 0);
   } else if (g->type == TERRA_GROUND_STEP) {
@@ -350,10 +399,47 @@ static void warm_up(SimRun *run) {
   dRandSetSeed(0);
 }
 
+/* the stone field: generated on the grid (or the analytic ground), each stone a convex geom */
+static int build_stones(SimRun *run, char *err, size_t err_size) {
+  const SimScenario *sc = run->sc;
+  if (!sc->has_stones) return 0;
+  const int max = 4096;
+  run->stones = malloc((size_t)max * sizeof *run->stones);
+  if (!run->stones) {
+    snprintf(err, err_size, "out of memory for %d stones", max);
+    return -1;
+  }
+  char serr[512];
+  if (terra_stones_generate(&sc->stones, run->hf, &sc->ground, run->stones, max, &run->nstone,
+                            serr, sizeof serr)) {
+    snprintf(err, err_size, "%s: $.stones: %s", sc->file, serr);
+    return -1;
+  }
+  run->stone_space = dHashSpaceCreate(0);
+  run->stone_geom = calloc((size_t)(run->nstone > 0 ? run->nstone : 1), sizeof *run->stone_geom);
+  if (!run->stone_geom) {
+    snprintf(err, err_size, "out of memory for %d stones", run->nstone);
+    return -1;
+  }
+  for (int i = 0; i < run->nstone; i++) {
+    TerraStone *st = &run->stones[i];
+    /* ODE keeps pointers to these arrays: they live in run->stones, of dReal = double */
+    dGeomID g = dCreateConvex(run->stone_space, &st->plane[0][0], (unsigned)st->nf, &st->v[0][0],
+                              (unsigned)st->nv, st->poly);
+    dGeomSetPosition(g, st->pos[0], st->pos[1], st->pos[2]);
+    run->stone_geom[i] = g;
+  }
+  run->m.nstones = run->nstone;
+  return 0;
+}
+
 /* the deformable terrain of a soft-soil scenario */
 static int build_soil(SimRun *run, char *err, size_t err_size) {
   const SimScenario *sc = run->sc;
-  for (int w = 0; w < run->rv->nwheel; w++) run->is_wheel[run->rv->wheel[w].body] = 1;
+  for (int w = 0; w < run->rv->nwheel; w++) {
+    run->is_wheel[run->rv->wheel[w].body] = 1;
+    run->wheel_of[run->rv->wheel[w].body] = w;
+  }
   if (!sc->soil[0]) return 0;
   const SimSoilSet *ss = run->opt.soils;
   if (!ss || ss->n < 1) {
@@ -378,6 +464,32 @@ static int build_soil(SimRun *run, char *err, size_t err_size) {
         id = i;
     terra_hf_set_soil_rect(run->hf, sc->patch[p].x_m[0], sc->patch[p].x_m[1], sc->patch[p].y_m[0],
                            sc->patch[p].y_m[1], (uint8_t)id);
+  }
+  if (sc->relief == SIM_RELIEF_GAUSSIAN) {
+    if (terra_relief_gaussian(run->hf, &sc->gaussian, herr, sizeof herr)) {
+      snprintf(err, err_size, "%s: $.terrain.relief: %s", sc->file, herr);
+      return -1;
+    }
+  } else if (sc->relief == SIM_RELIEF_DEM) {
+    /* a relative path is relative to the scenario file's folder */
+    char path[1100];
+    const char *slash = strrchr(sc->file, '/');
+    if (sc->dem_file[0] == '/' || !slash)
+      snprintf(path, sizeof path, "%s", sc->dem_file);
+    else
+      snprintf(path, sizeof path, "%.*s/%s", (int)(slash - sc->file), sc->file, sc->dem_file);
+    TerraDem dem;
+    size_t L = strlen(path);
+    int rc = L > 4 && strcmp(path + L - 4, ".csv") == 0
+                 ? terra_dem_load_csv(path, sc->dem_cell_m, &dem, herr, sizeof herr)
+                 : terra_dem_load_png(path, sc->dem_cell_m, sc->dem_z0_m, sc->dem_range_m, &dem,
+                                      herr, sizeof herr);
+    if (rc) {
+      snprintf(err, err_size, "%s: $.terrain.relief.file: %s", sc->file, herr);
+      return -1;
+    }
+    terra_relief_add_dem(run->hf, &dem, sc->dem_origin[0], sc->dem_origin[1]);
+    terra_dem_free(&dem);
   }
   double gmag = sqrt(dot3(sc->gravity, sc->gravity));
   for (int w = 0; w < run->rv->nwheel; w++) {
@@ -416,7 +528,6 @@ SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOp
   dWorldSetCFM(run->world, 1e-9);
   dWorldSetContactSurfaceLayer(run->world, 1e-4);
   dWorldSetAutoDisableFlag(run->world, 0);
-  start_transform(run);
   if (build_soil(run, err, err_size)) {
     dJointGroupDestroy(run->contact_group);
     dWorldDestroy(run->world);
@@ -424,7 +535,12 @@ SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOp
     free(run);
     return NULL;
   }
+  start_transform(run);
   build_ground(run);
+  if (build_stones(run, err, err_size)) {
+    sim_run_free(run);
+    return NULL;
+  }
   build_bodies(run);
   build_joints(run);
   /* progress is measured along the start heading (along the slope on a slope) */
@@ -459,6 +575,10 @@ void sim_run_free(SimRun *run) {
   for (int i = 0; i < run->rv->nbody; i++)
     if (run->geom[i]) dGeomDestroy(run->geom[i]);
   for (int i = 0; i < run->nground; i++) dGeomDestroy(run->ground[i]);
+  if (run->hf_data) dGeomHeightfieldDataDestroy(run->hf_data);
+  if (run->stone_space) dSpaceDestroy(run->stone_space); /* destroys the stones' geoms */
+  free(run->stone_geom);
+  free(run->stones);
   terra_hf_free(run->hf);
   dJointGroupDestroy(run->contact_group);
   dWorldDestroy(run->world);
@@ -551,44 +671,137 @@ static void soil_contacts(SimRun *run) {
   run->soil_wall_s += now_s() - t0;
 }
 
+/* one rigid contact point into a contact joint with feedback */
+static void add_contact(SimRun *run, int b, const dContactGeom *cg, double mu, int rock) {
+  if (run->ncontact >= SIM_MAX_CONTACTS) return;
+  double h = run->sc->dt_s;
+  dContact c;
+  memset(&c, 0, sizeof c);
+  c.geom = *cg;
+  c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+  c.surface.mu = mu;
+  c.surface.soft_erp = h * CONTACT_STIFFNESS / (h * CONTACT_STIFFNESS + CONTACT_DAMPING);
+  c.surface.soft_cfm = 1.0 / (h * CONTACT_STIFFNESS + CONTACT_DAMPING);
+  dJointID cj = dJointCreateContact(run->world, run->contact_group, &c);
+  dJointAttach(cj, run->body[b], 0);
+  int ci = run->ncontact++;
+  dJointSetFeedback(cj, &run->contact_fb[ci]);
+  run->contact_body[ci] = b;
+  run->contact_rock[ci] = rock;
+  for (int q = 0; q < 3; q++) {
+    run->contact_pos[ci][q] = cg->pos[q];
+    run->contact_normal[ci][q] = cg->normal[q];
+  }
+}
+
+typedef struct StoneHit {
+  SimRun *run;
+  int body;
+} StoneHit;
+
+/* dSpaceCollide2 callback: a rover geom near a stone */
+static void stone_near(void *data, dGeomID a, dGeomID b) {
+  StoneHit *sh = data;
+  dContactGeom cg[8];
+  int n = dCollide(a, b, 8, cg, sizeof cg[0]);
+  for (int k = 0; k < n; k++) {
+    /* dCollide(a, b): the normal pushes a (the rover geom) out of b */
+    add_contact(sh->run, sh->body, &cg[k], sh->run->sc->stone_mu, 1);
+  }
+}
+
+/* a wheel on the rigid relief of the grid: per lateral slice the rim point that sinks deepest
+ * into the ground (the lower arc sampled every RIM_STEP_DEG), as one contact along the
+ * ground's normal there. ODE's own heightfield collider costs ~100x more (it builds and sorts
+ * two planes per cell under the wheel) for what, at a wheel's scale of a smooth relief, is
+ * the same contact. Cells of soft soil are left to terra. */
+#define RIM_STEP_DEG 10.0
+static void rigid_wheel_contacts(SimRun *run, int b, int w) {
+  const SimWheel *wh = &run->rv->wheel[w];
+  const TerraHeightfield *hf = run->hf;
+  double a[3];
+  hinge_axis(run, wh->joint, a);
+  const dReal *cp = dBodyGetPosition(run->body[b]);
+  double c[3] = {cp[0], cp[1], cp[2]};
+  /* the downward direction in the wheel's plane, and forward */
+  double dn[3] = {a[2] * a[0], a[2] * a[1], a[2] * a[2] - 1};
+  double l = sqrt(dot3(dn, dn));
+  if (l < 1e-6) return; /* the wheel lies flat: no rolling contact */
+  for (int k = 0; k < 3; k++) dn[k] /= l;
+  double fw[3];
+  cross3(dn, a, fw);
+  int ns = run->win[w].nslice > 0 ? run->win[w].nslice : 3;
+  double r = wh->radius_m, b_m = wh->width_m;
+  for (int s = 0; s < ns; s++) {
+    double y = -0.5 * b_m + (s + 0.5) * b_m / ns;
+    double best = 0, bp[3] = {0, 0, 0};
+    for (double th = -70; th <= 70.0001; th += RIM_STEP_DEG) {
+      double ct = cos(th * DEG), st = sin(th * DEG), p[3];
+      for (int k = 0; k < 3; k++) p[k] = c[k] + y * a[k] + r * (ct * dn[k] + st * fw[k]);
+      double gap = terra_hf_height(hf, p[0], p[1]) - p[2];
+      if (gap > best) {
+        best = gap;
+        memcpy(bp, p, sizeof bp);
+      }
+    }
+    if (!(best > 0)) continue;
+    int sid = terra_hf_soil_at(hf, bp[0], bp[1], 0);
+    const TerraSoilEntry *se = &run->soils->table.e[sid < run->soils->table.n ? sid : 0];
+    if (!(se->model->flags & TERRA_MODEL_RIGID)) continue;
+    double n[3];
+    terra_hf_normal(hf, bp[0], bp[1], n);
+    dContactGeom cg;
+    memset(&cg, 0, sizeof cg);
+    for (int k = 0; k < 3; k++) {
+      cg.pos[k] = bp[k];
+      cg.normal[k] = n[k];
+    }
+    cg.depth = best * n[2]; /* along the normal, for the local plane */
+    cg.g1 = run->geom[b];
+    cg.g2 = run->ground[0];
+    add_contact(run, b, &cg, run->sc->soil_implicit ? run->sc->mu : se->soil.mu, 0);
+  }
+}
+
 static void collide(SimRun *run) {
   const SimRover *rv = run->rv;
   dJointGroupEmpty(run->contact_group);
   run->ncontact = 0;
-  double h = run->sc->dt_s;
-  double erp = h * CONTACT_STIFFNESS / (h * CONTACT_STIFFNESS + CONTACT_DAMPING);
-  double cfm = 1.0 / (h * CONTACT_STIFFNESS + CONTACT_DAMPING);
   dContactGeom cg[8];
   for (int b = 0; b < rv->nbody; b++) {
     if (!run->geom[b]) continue;
+    if (run->hf_data && run->is_wheel[b]) {
+      rigid_wheel_contacts(run, b, run->wheel_of[b]);
+      if (run->stone_space) {
+        StoneHit sh = {run, b};
+        dSpaceCollide2(run->geom[b], (dGeomID)run->stone_space, &sh, stone_near);
+      }
+      continue;
+    }
     for (int g = 0; g < run->nground; g++) {
+      if (run->hf_data && run->ground[g] == run->ground[0]) {
+        /* ODE's heightfield collider works cell by cell over the geom's box: skip geoms whose
+         * box is clear above the highest node (the chassis, nearly always) */
+        dReal aabb[6];
+        dGeomGetAABB(run->geom[b], aabb);
+        if (aabb[4] > run->hf_top + 0.01) continue;
+      }
       int n = dCollide(run->geom[b], run->ground[g], 8, cg, sizeof cg[0]);
-      for (int k = 0; k < n && run->ncontact < SIM_MAX_CONTACTS; k++) {
+      for (int k = 0; k < n; k++) {
         double mu = run->sc->mu;
         if (run->hf && run->is_wheel[b]) {
           /* a wheel meets the rigid ground only where the soil is rigid */
           int sid = terra_hf_soil_at(run->hf, cg[k].pos[0], cg[k].pos[1], 0);
           const TerraSoilEntry *se = &run->soils->table.e[sid < run->soils->table.n ? sid : 0];
           if (!(se->model->flags & TERRA_MODEL_RIGID)) continue;
-          mu = se->soil.mu;
+          if (!run->sc->soil_implicit) mu = se->soil.mu;
         }
-        dContact c;
-        memset(&c, 0, sizeof c);
-        c.geom = cg[k];
-        c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-        c.surface.mu = mu;
-        c.surface.soft_erp = erp;
-        c.surface.soft_cfm = cfm;
-        dJointID cj = dJointCreateContact(run->world, run->contact_group, &c);
-        dJointAttach(cj, run->body[b], 0);
-        int ci = run->ncontact++;
-        dJointSetFeedback(cj, &run->contact_fb[ci]);
-        run->contact_body[ci] = b;
-        for (int q = 0; q < 3; q++) {
-          run->contact_pos[ci][q] = cg[k].pos[q];
-          run->contact_normal[ci][q] = cg[k].normal[q];
-        }
+        add_contact(run, b, &cg[k], mu, 0);
       }
+    }
+    if (run->stone_space) {
+      StoneHit sh = {run, b};
+      dSpaceCollide2(run->geom[b], (dGeomID)run->stone_space, &sh, stone_near);
     }
   }
   if (run->hf) soil_contacts(run);
@@ -671,6 +884,35 @@ static void read_wheels(SimRun *run) {
   }
 }
 
+/* each wheel's contact state, and the transitions since the last step. A rigid contact is
+ * slipping when its tangential force is on the friction limit (QuickStep's friction pyramid
+ * bounds each direction by mu N: within 2 % of that in either) */
+static void contact_states(SimRun *run) {
+  const SimRover *rv = run->rv;
+  for (int w = 0; w < rv->nwheel; w++) {
+    int bi = rv->wheel[w].body, rock = 0, rigid = 0, slipping = 0;
+    for (int c = 0; c < run->ncontact; c++) {
+      if (run->contact_body[c] != bi) continue;
+      const double *f = run->contact_fb[c].f1, *nrm = run->contact_normal[c];
+      double fn = dot3(f, nrm);
+      if (!(fabs(fn) > 1e-6)) continue;
+      if (run->contact_rock[c]) rock = 1;
+      else rigid = 1;
+      double ft[3] = {f[0] - fn * nrm[0], f[1] - fn * nrm[1], f[2] - fn * nrm[2]};
+      double mu = run->contact_rock[c] ? run->sc->stone_mu : run->sc->mu;
+      if (sqrt(dot3(ft, ft)) >= 0.98 * mu * fabs(fn)) slipping = 1;
+    }
+    int st = SIM_CONTACT_NONE;
+    if (rock) st = SIM_CONTACT_ROCK;
+    else if (rigid) st = slipping ? SIM_CONTACT_SLIPPING : SIM_CONTACT_ROLLING;
+    else if (run->hf && run->wout[w].soil_slices) st = SIM_CONTACT_SOIL;
+    int prev = run->w_contact_prev[w]; /* the state the last step ended in */
+    run->w_contact[w] = st;
+    if (run->m.steps > 1 && st != prev) run->m.contact_transitions[prev][st]++;
+    run->w_contact_prev[w] = st;
+  }
+}
+
 /* static margin and force-angle from the current contacts */
 static void stability(SimRun *run) {
   const SimRover *rv = run->rv;
@@ -747,8 +989,10 @@ static void euler_deg(const dReal *R, double *roll, double *pitch, double *yaw) 
   *roll = atan2(R[9], R[10]) / DEG;
 }
 
-static const char *contact_name(int c) {
-  return c == SIM_CONTACT_RIGID ? "rigid" : (c == SIM_CONTACT_SOIL ? "soil" : "none");
+const char *sim_contact_state_name(int state) {
+  static const char *const names[SIM_CONTACT_STATES] = {"none", "soil", "rolling", "slipping",
+                                                        "rock"};
+  return state >= 0 && state < SIM_CONTACT_STATES ? names[state] : NULL;
 }
 
 static void write_row(SimRun *run) {
@@ -763,7 +1007,7 @@ static void write_row(SimRun *run) {
   for (int w = 0; w < run->rv->nwheel; w++)
     fprintf(f, ",%.6f,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%s", run->w_sinkage[w], run->w_slip[w], run->w_torque[w],
             run->w_omega[w], fabs(run->w_torque[w] * run->w_omega[w]), run->w_fz[w], run->w_fx[w],
-            contact_name(run->w_contact[w]));
+            sim_contact_state_name(run->w_contact[w]));
   fprintf(f, ",%.4f,%.4f\n", run->ssm_rad / DEG, run->beta);
 }
 
@@ -843,6 +1087,7 @@ SimOutcome sim_run_step(SimRun *run) {
     return finish(run, SIM_UNSTABLE,
                   broken == 1 ? "non-finite state" : "exploding state (speed beyond limits)");
   read_wheels(run);
+  contact_states(run);
   accelerations(run);
   stability(run);
 

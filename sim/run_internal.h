@@ -12,11 +12,17 @@
 #define SIM_MAX_CONTACTS 512
 #define SIM_PROGRESS_HISTORY 1024
 
+/* a wheel's contact state (telemetry w{i}_contact): in the air, on soft soil, rolling or
+ * slipping on rigid ground (the tangential force on the friction cone), on a stone */
 typedef enum SimContactState {
   SIM_CONTACT_NONE = 0,
-  SIM_CONTACT_RIGID,
-  SIM_CONTACT_SOIL
+  SIM_CONTACT_SOIL,
+  SIM_CONTACT_ROLLING,
+  SIM_CONTACT_SLIPPING,
+  SIM_CONTACT_ROCK,
+  SIM_CONTACT_STATES
 } SimContactState;
+#define SIM_CONTACT_RIGID SIM_CONTACT_ROLLING
 
 typedef struct SimRun {
   const SimRover *rv;
@@ -32,6 +38,7 @@ typedef struct SimRun {
   int welded[SIM_MAX_JOINTS];        /* joint replaced by welding its bodies together */
   dGeomID geom[SIM_MAX_BODIES];
   int is_wheel[SIM_MAX_BODIES];      /* model body is a wheel */
+  int wheel_of[SIM_MAX_BODIES];      /* its wheel index */
   dJointID joint[SIM_MAX_JOINTS];
   dJointFeedback joint_fb[SIM_MAX_JOINTS];
   dGeomID ground[2];
@@ -39,8 +46,17 @@ typedef struct SimRun {
   double R0[9], t0[3]; /* start transform: world = R0 nominal + t0 */
   double up0[3];       /* ground normal at the start */
 
+  dHeightfieldDataID hf_data;        /* ODE's heightfield over the grid, when relief needs it */
+  double hf_top;                     /* its highest node at the start [m] */
+  /* stones: convex geoms in their own space (broad phase) */
+  TerraStone *stones;
+  int nstone;
+  dSpaceID stone_space;
+  dGeomID *stone_geom;
+
   /* contacts of the last step */
   int ncontact;
+  int contact_rock[SIM_MAX_CONTACTS];     /* with a stone */
   int contact_body[SIM_MAX_CONTACTS];
   dJointFeedback contact_fb[SIM_MAX_CONTACTS];
   double contact_pos[SIM_MAX_CONTACTS][3];
@@ -55,6 +71,7 @@ typedef struct SimRun {
   double w_integral[SIM_MAX_WHEELS];   /* speed loop integral term [N m] */
   double w_cmd_torque[SIM_MAX_WHEELS]; /* torque the controller applies this step [N m] */
   int w_contact[SIM_MAX_WHEELS];
+  int w_contact_prev[SIM_MAX_WHEELS]; /* the state the previous step ended in */
   double w_sinkage[SIM_MAX_WHEELS]; /* below the virgin surface [m] */
 
   /* soft soil: the deformable terrain and each wheel's contact with it */

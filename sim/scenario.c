@@ -39,13 +39,21 @@ static const char *const k_keys[] = {"name", "description", "rover", "parameters
                                      "gravity", "ground", "start", "drive", "duration_s",
                                      "settle_s", "dt_s", "goal_m", "stuck", "tipped_deg",
                                      "max_wall_s", "telemetry_hz", "solver_iterations", "held_joints",
-                                     "soil", "model", "terrain", "drawbar", NULL};
+                                     "soil", "model", "terrain", "drawbar", "stones", "variations",
+                                     NULL};
 static const char *const k_terrain_keys[] = {"length_m", "width_m", "cell_m", "centre_m",
-                                             "slices", "berm_fraction", "patches", NULL};
+                                             "slices", "berm_fraction", "patches", "relief",
+                                             NULL};
+static const char *const k_relief_keys[] = {"type", "sigma_m", "corr_length_m", "seed", "file",
+                                            "cell_m", "z0_m", "range_m", "origin_m", NULL};
+static const char *const k_stone_keys[] = {"count", "density_per_m2", "d_min_m", "d_max_m",
+                                           "exponent", "irregularity", "flatness", "burial",
+                                           "x_m", "y_m", "keep_out_m", "gap_m", "seed",
+                                           "friction", NULL};
 static const char *const k_patch_keys[] = {"x_m", "y_m", "soil", NULL};
 static const char *const k_drawbar_keys[] = {"loads_N", "stage_s", NULL};
 static const char *const k_ground_keys[] = {"type", "friction", "slope_deg", "step_x_m",
-                                            "step_height_m", NULL};
+                                            "step_height_m", "edge_m", NULL};
 static const char *const k_start_keys[] = {"position_m", "yaw_deg", NULL};
 static const char *const k_drive_keys[] = {"speed_m_s", "ramp_s", NULL};
 static const char *const k_stuck_keys[] = {"window_s", "fraction", NULL};
@@ -117,6 +125,119 @@ static int is_name(const char *s) {
   return 1;
 }
 
+/* the relief on the grid: a Gaussian random surface or an elevation model */
+static int read_relief(SimJsonCtx *c, const SimParams *p, const cJSON *r, SimScenario *s) {
+  const char *path = "$.terrain.relief";
+  char type[32];
+  if (sim_json_check_keys(c, r, path, k_relief_keys) ||
+      sim_json_string(c, r, "type", path, 1, NULL, type, sizeof type))
+    return -1;
+  if (strcmp(type, "gaussian") == 0) {
+    double seed;
+    s->relief = SIM_RELIEF_GAUSSIAN;
+    if (sim_json_value(c, p, r, "sigma_m", path, 1, 0, SIM_NONNEG, "m", &s->gaussian.sigma_m) ||
+        sim_json_value(c, p, r, "corr_length_m", path, 1, 0, SIM_POSITIVE, "m", &s->gaussian.corr_length_m) ||
+        sim_json_value(c, p, r, "seed", path, 0, 1, SIM_NONNEG, NULL, &seed))
+      return -1;
+    if (seed != floor(seed) || seed > 9e15) return sim_json_fail(c, "$.terrain.relief.seed", "value %g: expected a whole number from 0 to 9e15", seed);
+    s->gaussian.seed = (uint64_t)seed;
+  } else if (strcmp(type, "dem") == 0) {
+    s->relief = SIM_RELIEF_DEM;
+    static const double zero2[2] = {0, 0};
+    if (sim_json_string(c, r, "file", path, 1, NULL, s->dem_file, sizeof s->dem_file) ||
+        sim_json_value(c, p, r, "cell_m", path, 1, 0, SIM_POSITIVE, "m", &s->dem_cell_m) ||
+        sim_json_value(c, p, r, "z0_m", path, 0, 0, SIM_ANY, "m", &s->dem_z0_m) ||
+        sim_json_value(c, p, r, "range_m", path, 0, 1, SIM_NONNEG, "m", &s->dem_range_m) ||
+        sim_json_vec(c, p, r, "origin_m", path, 0, 2, zero2, s->dem_origin))
+      return -1;
+  } else {
+    return sim_json_fail(c, "$.terrain.relief.type", "value \"%s\": expected gaussian or dem", type);
+  }
+  return 0;
+}
+
+/* a stone field */
+static int read_stones(SimJsonCtx *c, const SimParams *p, const cJSON *o, SimScenario *s) {
+  const char *path = "$.stones";
+  TerraStoneSpec *t = &s->stones;
+  double count, seed, region_x[2], region_y[2];
+  double dx[2] = {s->terrain_centre[0] - 0.5 * s->terrain_length_m,
+                  s->terrain_centre[0] + 0.5 * s->terrain_length_m};
+  double dy[2] = {s->terrain_centre[1] - 0.5 * s->terrain_width_m,
+                  s->terrain_centre[1] + 0.5 * s->terrain_width_m};
+  double ko_dflt[4] = {s->start[0] - 1.0, s->start[0] + 1.0, s->start[1] - 1.0, s->start[1] + 1.0};
+  if (sim_json_check_keys(c, o, path, k_stone_keys) ||
+      sim_json_value(c, p, o, "count", path, 0, 0, SIM_NONNEG, NULL, &count) ||
+      sim_json_value(c, p, o, "density_per_m2", path, 0, 0, SIM_NONNEG, "1/m^2", &t->density_per_m2) ||
+      sim_json_value(c, p, o, "d_min_m", path, 1, 0, SIM_POSITIVE, "m", &t->d_min_m) ||
+      sim_json_value(c, p, o, "d_max_m", path, 1, 0, SIM_POSITIVE, "m", &t->d_max_m) ||
+      sim_json_value(c, p, o, "exponent", path, 0, 2.5, SIM_POSITIVE, NULL, &t->exponent) ||
+      sim_json_value(c, p, o, "irregularity", path, 0, 0.5, SIM_UNIT, NULL, &t->irregularity) ||
+      sim_json_value(c, p, o, "flatness", path, 0, 0.7, SIM_UNIT, NULL, &t->flatness) ||
+      sim_json_value(c, p, o, "burial", path, 0, 0.2, SIM_UNIT, NULL, &t->burial) ||
+      sim_json_vec(c, p, o, "x_m", path, 0, 2, dx, region_x) ||
+      sim_json_vec(c, p, o, "y_m", path, 0, 2, dy, region_y) ||
+      sim_json_vec(c, p, o, "keep_out_m", path, 0, 4, ko_dflt, t->keep_out) ||
+      sim_json_value(c, p, o, "gap_m", path, 0, 0.01, SIM_NONNEG, "m", &t->gap_m) ||
+      sim_json_value(c, p, o, "seed", path, 0, 1, SIM_NONNEG, NULL, &seed) ||
+      sim_json_value(c, p, o, "friction", path, 0, 0.8, SIM_POSITIVE, NULL, &s->stone_mu))
+    return -1;
+  if (count != floor(count) || count > 4096) return sim_json_fail(c, "$.stones.count", "value %g: expected a whole number from 0 to 4096", count);
+  if (count == 0 && t->density_per_m2 <= 0) return sim_json_fail(c, "$.stones", "neither count nor density_per_m2: expected one of them > 0");
+  if (seed != floor(seed) || seed > 9e15) return sim_json_fail(c, "$.stones.seed", "value %g: expected a whole number from 0 to 9e15", seed);
+  if (!(region_x[0] < region_x[1])) return sim_json_fail(c, "$.stones.x_m", "value [%g, %g]: expected [low, high] with low < high", region_x[0], region_x[1]);
+  if (!(region_y[0] < region_y[1])) return sim_json_fail(c, "$.stones.y_m", "value [%g, %g]: expected [low, high] with low < high", region_y[0], region_y[1]);
+  if (!(t->d_min_m <= t->d_max_m)) return sim_json_fail(c, "$.stones.d_max_m", "value %g: expected at least d_min_m (%g m)", t->d_max_m, t->d_min_m);
+  if (!(t->flatness > 0)) return sim_json_fail(c, "$.stones.flatness", "value %g: expected a ratio in (0, 1]", t->flatness);
+  if (t->burial > 0.9) return sim_json_fail(c, "$.stones.burial", "value %g: expected a buried share from 0 to 0.9", t->burial);
+  t->count = (int)count;
+  t->seed = (uint64_t)seed;
+  memcpy(t->x_m, region_x, sizeof t->x_m);
+  memcpy(t->y_m, region_y, sizeof t->y_m);
+  s->has_stones = 1;
+  return 0;
+}
+
+/* variations: {"name": [values...], ...}, a scenario parameter's numbers, or soil / gravity
+ * names */
+static int read_variations(SimJsonCtx *c, const SimParams *p, const cJSON *v, SimScenario *s) {
+  if (sim_json_expect_object(c, v, "$.variations")) return -1;
+  int na = 0;
+  for (const cJSON *ax = v->child; ax; ax = ax->next) {
+    char path[128];
+    sim_json_path_key(path, sizeof path, "$.variations", ax->string);
+    if (na >= SIM_MAX_VARIANT_AXES) return sim_json_fail(c, path, "more than %d variations: expected fewer", SIM_MAX_VARIANT_AXES);
+    int is_text = strcmp(ax->string, "soil") == 0 || strcmp(ax->string, "gravity") == 0;
+    double dummy;
+    if (!is_text && sim_params_get(p, ax->string, &dummy) != 0)
+      return sim_json_fail(c, path, "unknown name \"%s\": expected soil, gravity or a parameter of $.parameters", ax->string);
+    if (!cJSON_IsArray(ax) || cJSON_GetArraySize(ax) < 1 || cJSON_GetArraySize(ax) > SIM_MAX_VARIANT_VALUES)
+      return sim_json_fail(c, path, "expected an array of 1 to %d values", SIM_MAX_VARIANT_VALUES);
+    snprintf(s->var_axis[na].name, sizeof s->var_axis[na].name, "%s", ax->string);
+    int k = 0;
+    for (const cJSON *it = ax->child; it; it = it->next, k++) {
+      char pi[160];
+      sim_json_path_index(pi, sizeof pi, path, k);
+      if (is_text) {
+        if (!cJSON_IsString(it) || !is_name(it->valuestring) || strlen(it->valuestring) >= 32)
+          return sim_json_fail(c, pi, "expected a %s name (up to 31 characters)", ax->string);
+        if (strcmp(ax->string, "gravity") == 0 && strcmp(it->valuestring, "mars") != 0 &&
+            strcmp(it->valuestring, "moon") != 0 && strcmp(it->valuestring, "earth") != 0)
+          return sim_json_fail(c, pi, "value \"%s\": expected mars, moon or earth", it->valuestring);
+        snprintf(s->var_axis[na].text[k], sizeof s->var_axis[na].text[k], "%s", it->valuestring);
+      } else {
+        if (!cJSON_IsNumber(it) || !isfinite(it->valuedouble))
+          return sim_json_fail(c, pi, "expected a finite number");
+        s->var_axis[na].value[k] = it->valuedouble;
+      }
+    }
+    s->var_axis[na].nvalue = k;
+    na++;
+  }
+  s->nvar_axis = na;
+  return 0;
+}
+
 /* soil, terrain grid and patches, drawbar load stages */
 static int read_soft_ground(SimJsonCtx *c, const SimParams *p, const cJSON *root, SimScenario *s) {
   if (sim_json_string(c, root, "soil", "$", 0, "", s->soil, sizeof s->soil) ||
@@ -125,7 +246,6 @@ static int read_soft_ground(SimJsonCtx *c, const SimParams *p, const cJSON *root
   if (s->soil[0] && !is_name(s->soil)) return sim_json_fail(c, "$.soil", "value \"%s\": expected a soil name or file", s->soil);
   if (s->model[0] && !is_name(s->model)) return sim_json_fail(c, "$.model", "value \"%s\": expected a soil model name", s->model);
   const cJSON *t = cJSON_GetObjectItemCaseSensitive(root, "terrain");
-  if (t && !s->soil[0]) return sim_json_fail(c, "$.terrain", "a terrain grid without a soil: expected \"soil\" beside it");
   s->slices = 3; /* for a 0.12 m wheel on a 0.02 m grid: a slice spans two cells (narrower
                     slices sample the same nodes through the bilinear surface) */
   s->berm_fraction = 0.2;
@@ -150,6 +270,8 @@ static int read_soft_ground(SimJsonCtx *c, const SimParams *p, const cJSON *root
     s->slices = (int)sl;
     if (s->terrain_length_m * s->terrain_width_m / (s->terrain_cell_m * s->terrain_cell_m) > 5e7)
       return sim_json_fail(c, "$.terrain", "%g x %g m at %g m cells: expected at most 5e7 cells", s->terrain_length_m, s->terrain_width_m, s->terrain_cell_m);
+    const cJSON *rl = cJSON_GetObjectItemCaseSensitive(t, "relief");
+    if (rl && read_relief(c, p, rl, s)) return -1;
     const cJSON *pa = cJSON_GetObjectItemCaseSensitive(t, "patches");
     if (pa) {
       if (sim_json_expect_array(c, pa, "$.terrain.patches")) return -1;
@@ -171,6 +293,18 @@ static int read_soft_ground(SimJsonCtx *c, const SimParams *p, const cJSON *root
         if (!is_name(s->patch[i].soil)) return sim_json_fail(c, sim_json_path_key(pp, sizeof pp, path, "soil"), "value \"%s\": expected a soil name or file", s->patch[i].soil);
       }
       s->npatch = i;
+    }
+  }
+  const cJSON *stn = cJSON_GetObjectItemCaseSensitive(root, "stones");
+  if (stn && read_stones(c, p, stn, s)) return -1;
+  const cJSON *var = cJSON_GetObjectItemCaseSensitive(root, "variations");
+  if (var && read_variations(c, p, var, s)) return -1;
+  /* relief and smooth or downhill ground need the grid: rigid ground unless a soil is named */
+  if (!s->soil[0] && (t || s->relief != SIM_RELIEF_NONE || !terra_ground_is_plane(&s->ground))) {
+    if (s->relief != SIM_RELIEF_NONE || s->ground.step_edge_m > 0 ||
+        s->ground.type == TERRA_GROUND_DOWNHILL || t) {
+      snprintf(s->soil, sizeof s->soil, "hard");
+      s->soil_implicit = 1;
     }
   }
   const cJSON *db = cJSON_GetObjectItemCaseSensitive(root, "drawbar");
@@ -231,9 +365,22 @@ static int load_scenario(SimJsonCtx *c, const cJSON *root, const SimOverride *ov
         sim_json_value(c, p, g, "step_height_m", "$.ground", 1, 0, SIM_ANY, "m", &s->ground.step_height_m))
       return -1;
     if (s->ground.step_height_m == 0) return sim_json_fail(c, "$.ground.step_height_m", "value 0: expected a non-zero step height in m");
+  } else if (strcmp(type, "downhill") == 0) {
+    double a;
+    s->ground.type = TERRA_GROUND_DOWNHILL;
+    if (sim_json_value(c, p, g, "slope_deg", "$.ground", 1, 0, SIM_ANY, "deg", &a) ||
+        sim_json_value(c, p, g, "step_x_m", "$.ground", 1, 0, SIM_ANY, "m", &s->ground.step_x_m) ||
+        sim_json_value(c, p, g, "step_height_m", "$.ground", 1, 0, SIM_ANY, "m", &s->ground.step_height_m))
+      return -1;
+    if (!(a >= 0 && a < 80)) return sim_json_fail(c, "$.ground.slope_deg", "value %g: expected a descent from 0 to 80 degrees", a);
+    if (!(s->ground.step_height_m <= 0)) return sim_json_fail(c, "$.ground.step_height_m", "value %g: expected a step down (<= 0 m)", s->ground.step_height_m);
+    s->ground.slope_rad = a * DEG;
   } else {
-    return sim_json_fail(c, "$.ground.type", "value \"%s\": expected one of plane, slope, step", type);
+    return sim_json_fail(c, "$.ground.type", "value \"%s\": expected one of plane, slope, step, downhill", type);
   }
+  if (sim_json_value(c, p, g, "edge_m", "$.ground", 0, 0, SIM_NONNEG, "m", &s->ground.step_edge_m)) return -1;
+  if (s->ground.step_edge_m > 0 && terra_ground_is_plane(&s->ground))
+    return sim_json_fail(c, "$.ground.edge_m", "value %g: expected only with a step or downhill ground", s->ground.step_edge_m);
   /* start pose */
   const cJSON *st = cJSON_GetObjectItemCaseSensitive(root, "start");
   static const double start_dflt[3] = {0, 0, 0.005};
@@ -322,4 +469,85 @@ void sim_scenario_free(SimScenario *s) {
   if (!s) return;
   sim_params_free(s->params);
   free(s);
+}
+
+int sim_scenario_variant_count(const SimScenario *s) {
+  int n = 1;
+  for (int a = 0; a < s->nvar_axis; a++) n *= s->var_axis[a].nvalue;
+  return n;
+}
+
+/* the value index of each axis for instance k (1-based; the first axis varies slowest) */
+static void variant_indices(const SimScenario *s, int k, int *idx) {
+  int rem = k - 1;
+  for (int a = s->nvar_axis - 1; a >= 0; a--) {
+    idx[a] = rem % s->var_axis[a].nvalue;
+    rem /= s->var_axis[a].nvalue;
+  }
+}
+
+int sim_scenario_variant_text(const SimScenario *s, int k, char *buf, size_t size) {
+  if (k < 1 || k > sim_scenario_variant_count(s)) return -1;
+  int idx[SIM_MAX_VARIANT_AXES];
+  variant_indices(s, k, idx);
+  size_t used = 0;
+  buf[0] = 0;
+  for (int a = 0; a < s->nvar_axis && used < size; a++) {
+    const char *sep = a ? " " : "";
+    int w;
+    if (s->var_axis[a].text[idx[a]][0])
+      w = snprintf(buf + used, size - used, "%s%s=%s", sep, s->var_axis[a].name,
+                   s->var_axis[a].text[idx[a]]);
+    else
+      w = snprintf(buf + used, size - used, "%s%s=%g", sep, s->var_axis[a].name,
+                   s->var_axis[a].value[idx[a]]);
+    if (w < 0) break;
+    used += (size_t)w;
+  }
+  return 0;
+}
+
+SimScenario *sim_scenario_load_variant(const char *path, int k, const SimOverride *ovr, int novr,
+                                       int *used, char *err, size_t err_size) {
+  SimScenario *s = sim_scenario_load(path, ovr, novr, used, err, err_size);
+  if (!s || k == 0) return s;
+  int n = sim_scenario_variant_count(s);
+  if (k < 1 || k > n) {
+    snprintf(err, err_size, "%s: --variant %d: expected 1 to %d (roverlab scenarios %s lists "
+             "them)", path, k, n, path);
+    sim_scenario_free(s);
+    return NULL;
+  }
+  /* the variant's numbers go first, the user's overrides after them (the user's win) */
+  SimOverride all[SIM_MAX_VARIANT_AXES + 64];
+  int na = 0, idx[SIM_MAX_VARIANT_AXES];
+  char soil[32] = "", gravity[32] = "";
+  variant_indices(s, k, idx);
+  for (int a = 0; a < s->nvar_axis; a++) {
+    if (strcmp(s->var_axis[a].name, "soil") == 0) {
+      snprintf(soil, sizeof soil, "%s", s->var_axis[a].text[idx[a]]);
+    } else if (strcmp(s->var_axis[a].name, "gravity") == 0) {
+      snprintf(gravity, sizeof gravity, "%s", s->var_axis[a].text[idx[a]]);
+    } else {
+      snprintf(all[na].name, sizeof all[na].name, "%s", s->var_axis[a].name);
+      all[na++].value = s->var_axis[a].value[idx[a]];
+    }
+  }
+  int nv = na;
+  for (int i = 0; i < novr && na < (int)(sizeof all / sizeof all[0]); i++) all[na++] = ovr[i];
+  int used_all[SIM_MAX_VARIANT_AXES + 64] = {0};
+  sim_scenario_free(s);
+  s = sim_scenario_load(path, all, na, used_all, err, err_size);
+  if (!s) return NULL;
+  for (int i = 0; used && i < novr; i++) used[i] = used_all[nv + i];
+  if (soil[0]) {
+    snprintf(s->soil, sizeof s->soil, "%s", soil);
+    s->soil_implicit = 0;
+  }
+  if (gravity[0]) {
+    s->gravity[0] = s->gravity[1] = 0;
+    s->gravity[2] = strcmp(gravity, "moon") == 0 ? -1.62 : (strcmp(gravity, "earth") == 0 ? -9.81 : -3.711);
+  }
+  s->variant = k;
+  return s;
 }

@@ -18,10 +18,14 @@
 #include <stdio.h>
 
 #include "terra.h"
+#include "relief.h"
+#include "stones.h"
 
 #define SIM_OVERRIDE_NAME_MAX 64
 #define SIM_MAX_PATCHES 7
 #define SIM_MAX_DRAWBAR 16
+#define SIM_MAX_VARIANT_AXES 6
+#define SIM_MAX_VARIANT_VALUES 16
 
 /* one --set name=value */
 typedef struct SimOverride {
@@ -89,6 +93,26 @@ typedef struct SimScenario {
   double terrain_centre[2];
   int slices;             /* lateral slices per wheel */
   double berm_fraction;   /* share of displaced soil pushed ahead of a wheel */
+  /* relief added to the grid: none, a Gaussian random surface, or an elevation model */
+  enum { SIM_RELIEF_NONE = 0, SIM_RELIEF_GAUSSIAN, SIM_RELIEF_DEM } relief;
+  TerraGaussianSpec gaussian;
+  char dem_file[512];
+  double dem_cell_m, dem_z0_m, dem_range_m, dem_origin[2];
+  /* stones: rigid convex hulls on the ground */
+  int has_stones;
+  TerraStoneSpec stones;
+  double stone_mu;        /* Coulomb friction, wheel or chassis on stone */
+  int soil_implicit;      /* the grid is rigid ground ("hard") made for relief or edges; its
+                             contacts use mu */
+  /* variations: axes expanded into numbered instances (their cartesian product) */
+  int nvar_axis;
+  struct {
+    char name[SIM_OVERRIDE_NAME_MAX]; /* a scenario parameter, or "soil" / "gravity" */
+    int nvalue;
+    double value[SIM_MAX_VARIANT_VALUES];
+    char text[SIM_MAX_VARIANT_VALUES][32]; /* for soil and gravity */
+  } var_axis[SIM_MAX_VARIANT_AXES];
+  int variant;            /* the instance loaded, 0 = the scenario as written */
   /* drawbar pull: a horizontal load on the chassis against the travel, in stages */
   int ndrawbar;
   double drawbar_N[SIM_MAX_DRAWBAR];
@@ -105,6 +129,13 @@ SimScenario *sim_scenario_load_text(const char *name, const char *text, size_t l
                                     size_t err_size);
 void sim_scenario_free(SimScenario *s);
 
+/* variations: the number of instances (1 without), a line describing instance k (1-based),
+ * and loading instance k of a file (0: as written), the user's overrides on top */
+int sim_scenario_variant_count(const SimScenario *s);
+int sim_scenario_variant_text(const SimScenario *s, int k, char *buf, size_t size);
+SimScenario *sim_scenario_load_variant(const char *path, int k, const SimOverride *ovr, int novr,
+                                       int *used, char *err, size_t err_size);
+
 /* ---- run ------------------------------------------------------------------------------ */
 typedef enum SimOutcome {
   SIM_RUNNING = 0,
@@ -115,6 +146,8 @@ typedef enum SimOutcome {
   SIM_TIMEOUT
 } SimOutcome;
 const char *sim_outcome_name(SimOutcome o);
+/* "none", "soil", "rolling", "slipping", "rock" for 0..4; NULL otherwise */
+const char *sim_contact_state_name(int state);
 
 /* ---- soils ---------------------------------------------------------------------------- */
 /* the soils a scenario's terrain uses, each with its soil-contact model (a plugin) */
@@ -161,6 +194,10 @@ typedef struct SimMetrics {
   double traction_N;         /* mean over the driving time of the wheels' net traction (sum of
                                 their ground forces along their headings) */
   long soil_warnings;        /* degenerate soil-contact slices (buried wheel, walls) */
+  /* contact-state transitions summed over wheels: [from][to], states none, soil, rolling,
+   * slipping, rock (sim_contact_state_name) */
+  long contact_transitions[5][5];
+  int nstones;
   double soil_wall_s;        /* wall time in the soil contact and deformation */
   double ode_wall_s;         /* wall time in ODE's step */
   int ndrawbar;              /* drawbar pull stages: load, mean slip, traction, speed */

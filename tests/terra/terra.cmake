@@ -31,3 +31,19 @@ add_test(NAME terra_plugin_out_of_tree
           ${CMAKE_C_COMPILER} ${CMAKE_SOURCE_DIR}/terra $<TARGET_FILE:test_plugin_host>
           ${CMAKE_CURRENT_BINARY_DIR}/plugin_out_of_tree)
 set_tests_properties(terra_plugin_out_of_tree PROPERTIES LABELS terra TIMEOUT 120)
+
+# stone fields (terra/stones.c): hull geometry, the power law of the sizes, terra_stones_top;
+# placement, burial, determinism, refusals, timing
+roverlab_test(test_stones ${CMAKE_CURRENT_SOURCE_DIR}/terra/test_stones.c)
+add_test(NAME terra_stones_geometry COMMAND test_stones geometry)
+add_test(NAME terra_stones_field COMMAND test_stones field)
+set_tests_properties(terra_stones_geometry terra_stones_field PROPERTIES LABELS terra)
+
+# terrain relief (terra/relief.c): the Gaussian random surface's statistics and seed, and
+# elevation models from 16-bit PNG and CSV files
+roverlab_test(test_relief ${CMAKE_CURRENT_SOURCE_DIR}/terra/test_relief.c)
+add_test(NAME terra_gaussian_statistics COMMAND test_relief statistics)
+add_test(NAME terra_gaussian_seed COMMAND test_relief seed)
+add_test(NAME terra_dem_import COMMAND test_relief dem)
+set_tests_properties(terra_gaussian_statistics terra_gaussian_seed terra_dem_import
+  PROPERTIES LABELS terra)
