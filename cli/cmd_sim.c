@@ -204,7 +204,8 @@ int cmd_sim(int argc, char **argv) {
   int rc = 0;
   if (!run) {
     fprintf(stderr, "roverlab sim: %s\n", err);
-    rc = 1;
+    rc = EXIT_BAD_INPUT; /* a bad relief file or stone field: bad input, no outputs left */
+    remove(tpath);
   } else {
     sim_run_to_end(run);
     const SimMetrics *m = sim_run_metrics(run);

@@ -38,6 +38,19 @@ foreach(case wheelbed rest multipass volume slope)
   add_test(NAME sim_soft_${case} COMMAND test_soft_soil ${case})
 endforeach()
 
+# every default scenario with two rover families: no unstable run, no energy from nothing
+roverlab_test(test_scenarios sim/test_scenarios.c)
+add_dependencies(test_scenarios rigid bekker_wong bekker_closed)
+add_test(NAME sim_default_scenarios_exomars COMMAND test_scenarios exomars)
+add_test(NAME sim_default_scenarios_rocker_bogie COMMAND test_scenarios rocker_bogie)
+
+# a wheel against stones; contact states; soil volume with stones
+roverlab_test(test_rock sim/test_rock.c)
+add_dependencies(test_rock rigid bekker_wong bekker_closed)
+add_test(NAME sim_wheel_vs_stone COMMAND test_rock stone)
+add_test(NAME sim_contact_states COMMAND test_rock states)
+add_test(NAME sim_soil_volume_with_stones COMMAND test_rock volume)
+
 roverlab_test(test_step sim/test_step.c)
 add_test(NAME sim_step_climbing COMMAND test_step)
 

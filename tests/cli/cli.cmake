@@ -171,3 +171,66 @@ set_tests_properties(
   cli_wheel_no_soil cli_wheel_slip_range cli_wheel_rigid_soil cli_wheel_set_unknown
   cli_plugins_list cli_wheel_csv
   PROPERTIES LABELS "cli;soil" TIMEOUT 120)
+
+# ---- relief, stones and variations -----------------------------------------------------------
+# fixtures: copies of assets/scenarios/gaussian_stones.json and plane_stones.json with one thing
+# broken each; dem_8bit.png (a valid 8-bit greyscale PNG, written by tests/cli/make_png8.py) and
+# dem_ragged.csv are elevation models of the wrong kind. The relief file and the stone field
+# are read when the run is built: still bad input, exit 2 and no outputs.
+add_test(NAME cli_relief_sigma_negative COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "scenario_sigma_negative.json: $.terrain.relief.sigma_m:" "value \"sigma\" = -0.02" "expected a non-negative number in m"
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_sigma_negative.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/relief_sigma_negative)
+add_test(NAME cli_relief_corr_zero COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "scenario_corr_zero.json: $.terrain.relief.corr_length_m:" "value \"corr\" = 0" "expected a positive number in m"
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_corr_zero.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/relief_corr_zero)
+# 200 stones per m^2 of 0.2 to 0.3 m on 4.8 m x 3.6 m: 3456 asked for, under a hundred fit
+add_test(NAME cli_stones_too_full COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "scenario_stones_too_full.json: $.stones:" "placed " " of 3456" "the region is too full" "density 200 per m^2"
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_stones_too_full.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/stones_too_full)
+add_test(NAME cli_stones_dmax_lt_dmin COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "scenario_stones_dmax_lt_dmin.json: $.stones.d_max_m:" "value 0.05" "expected at least d_min_m (0.3 m)"
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_stones_dmax_lt_dmin.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/stones_dmax_lt_dmin)
+add_test(NAME cli_stones_burial COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "scenario_stones_burial.json: $.stones.burial:" "value 0.95" "expected a buried share from 0 to 0.9"
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_stones_burial.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/stones_burial)
+add_test(NAME cli_dem_png_8bit COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "scenario_dem_8bit.json: $.terrain.relief.file:" "bad/dem_8bit.png:" "8-bit greyscale" "expected a 16-bit greyscale PNG"
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_dem_8bit.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/dem_png_8bit)
+add_test(NAME cli_dem_csv_ragged COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "scenario_dem_ragged.json: $.terrain.relief.file:" "bad/dem_ragged.csv:" "line 3: 3 values" "expected 4 like line 2"
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_dem_ragged.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/dem_csv_ragged)
+add_test(NAME cli_dem_missing_file COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "scenario_dem_missing.json: $.terrain.relief.file:" "bad/no_such_dem.png:" "cannot open"
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_dem_missing.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/dem_missing_file)
+add_test(NAME cli_variation_unknown_name COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "scenario_unknown_variation.json: $.variations.densty:" "unknown name \"densty\"" "expected soil, gravity or a parameter of $.parameters"
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_unknown_variation.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/variation_unknown_name)
+add_test(NAME cli_variant_out_of_range COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "gaussian_stones.json: --variant 99:" "expected 1 to 6" "roverlab scenarios"
+  -- sim gaussian_stones --variant 99 ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/variant_out_of_range)
+add_test(NAME cli_variant_zero COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "--variant \"0\":" "expected a positive number"
+  -- sim gaussian_stones --variant 0 ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/variant_zero)
+add_test(NAME cli_variant_not_a_number COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "--variant \"x\":" "expected a positive number"
+  -- sim gaussian_stones --variant x ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/variant_not_a_number)
+add_test(NAME cli_scenarios_unknown COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "roverlab scenarios: unknown scenario \"no_such\":" "expected a file in ${CMAKE_SOURCE_DIR}/assets/scenarios or a path to a scenario file"
+  -- scenarios no_such ${ROVERLAB_CLI_ASSETS})
+
+# ---- relief, stones and variations: good runs ------------------------------------------------
+set(ROVERLAB_CLI_CHECK_SCENARIOS bash ${CMAKE_SOURCE_DIR}/tests/cli/check_scenarios.sh)
+add_test(NAME cli_scenarios_list COMMAND ${ROVERLAB_CLI_CHECK_SCENARIOS} list
+  $<TARGET_FILE:roverlab> ${CMAKE_SOURCE_DIR}/assets)
+add_test(NAME cli_scenarios_variants COMMAND ${ROVERLAB_CLI_CHECK_SCENARIOS} variants
+  $<TARGET_FILE:roverlab> ${CMAKE_SOURCE_DIR}/assets gaussian_stones 6)
+add_test(NAME cli_sim_variant COMMAND ${ROVERLAB_CLI_CHECK_SCENARIOS} metrics
+  ${ROVERLAB_CLI_OUT}/variant2 2 stone_seed=2 -- $<TARGET_FILE:roverlab>
+  sim plane_stones --variant 2 --duration 4 ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/variant2)
+
+set_tests_properties(
+  cli_relief_sigma_negative cli_relief_corr_zero cli_stones_too_full cli_stones_dmax_lt_dmin
+  cli_stones_burial cli_dem_png_8bit cli_dem_csv_ragged cli_dem_missing_file
+  cli_variation_unknown_name cli_variant_out_of_range cli_variant_zero cli_variant_not_a_number
+  cli_scenarios_unknown cli_scenarios_list cli_scenarios_variants cli_sim_variant
+  PROPERTIES LABELS "cli;scenario" TIMEOUT 120)

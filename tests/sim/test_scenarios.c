@@ -1,0 +1,121 @@
+/* test_scenarios.c - every default scenario runs exomars and rocker_bogie to an outcome other
+ * than unstable, with the state finite throughout and no energy made from nothing: at every
+ * step the rover's mechanical energy (kinetic, potential, springs) has grown by no more than
+ * the work its motors and the drawbar load put in, plus a small allowance for the soft
+ * contacts (below). Usage: test_scenarios [ROVER] [SCENARIO...] */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "ensure.h"
+#include "testutil.h"
+
+static const char *const k_scenarios[] = {"flat_hard",   "slope_hard",   "plane_step",
+                                          "flat_soft",   "slope_soft",   "mixed_soil",
+                                          "drawbar_pull", "step_down",   "gaussian_stones",
+                                          "plane_stones", "plane_step_soft", NULL};
+
+/* kinetic + potential energy of every solid, and the springs' [J] */
+static double mech_energy(const SimRun *run) {
+  double e = 0;
+  for (int i = 0; i < run->nsolid; i++) {
+    dBodyID b = run->solid[i];
+    const dReal *v = dBodyGetLinearVel(b), *w = dBodyGetAngularVel(b), *p = dBodyGetPosition(b);
+    dMass m;
+    dBodyGetMass(b, &m);
+    /* I in world axes: R I_body R^T, with I given about the body frame */
+    const dReal *R = dBodyGetRotation(b);
+    double wb[3]; /* omega in body axes: R^T w */
+    for (int k = 0; k < 3; k++) wb[k] = R[0 * 4 + k] * w[0] + R[1 * 4 + k] * w[1] + R[2 * 4 + k] * w[2];
+    double Iw[3];
+    for (int k = 0; k < 3; k++)
+      Iw[k] = m.I[k * 4 + 0] * wb[0] + m.I[k * 4 + 1] * wb[1] + m.I[k * 4 + 2] * wb[2];
+    e += 0.5 * m.mass * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    e += 0.5 * (wb[0] * Iw[0] + wb[1] * Iw[1] + wb[2] * Iw[2]);
+    e -= m.mass * (run->grav[0] * p[0] + run->grav[1] * p[1] + run->grav[2] * p[2]);
+  }
+  for (int j = 0; j < run->rv->njoint; j++) {
+    const SimJoint *jt = &run->rv->joint[j];
+    if (jt->type != SIM_JOINT_HINGE || run->welded[j] || !(jt->spring_k > 0)) continue;
+    double d = dJointGetHingeAngle(run->joint[j]) - jt->spring_rest_rad;
+    e += 0.5 * jt->spring_k * d * d;
+  }
+  return e;
+}
+
+static int finite_state(const SimRun *run) {
+  for (int i = 0; i < run->nsolid; i++) {
+    const dReal *p = dBodyGetPosition(run->solid[i]), *v = dBodyGetLinearVel(run->solid[i]);
+    for (int k = 0; k < 3; k++)
+      if (!isfinite(p[k]) || !isfinite(v[k])) return 0;
+  }
+  for (int w = 0; w < run->rv->nwheel; w++)
+    if (!isfinite(run->w_fz[w]) || !isfinite(run->w_fx[w]) || !isfinite(run->w_torque[w]))
+      return 0;
+  return 1;
+}
+
+static void check(const char *rover, const char *name) {
+  SimScenario *sc = tu_scenario(name, NULL, 0);
+  SimRover *rv = tu_rover(rover, NULL, 0);
+  SimSoilSet *ss = tu_soils(sc, 0);
+  SimRunOptions opt = {NULL, 0, ss};
+  SimRun *run = tu_run(rv, sc, &opt);
+  double e0 = -1, work = 0, work_abs = 0, worst = -1e30, worst_t = 0, last = 0;
+  double Mg = rv->mass_kg * run->gmag, r = rv->wheel[0].radius_m;
+  int finite = 1;
+  SimOutcome o;
+  do {
+    /* the work of this step, from the state before it: motors on their joints' relative
+     * rates, and the drawbar load on the chassis */
+    o = sim_run_step(run);
+    double h = sc->dt_s, p = 0;
+    for (int w = 0; w < rv->nwheel; w++) p += run->w_torque[w] * run->w_omega[w];
+    if (sc->ndrawbar > 0 && run->t > sc->settle_s) {
+      int k = (int)((run->t - sc->settle_s) / sc->drawbar_stage_s);
+      if (k >= sc->ndrawbar) k = sc->ndrawbar - 1;
+      const dReal *v = dBodyGetLinearVel(run->body[0]);
+      p -= sc->drawbar_N[k] * (v[0] * run->heading[0] + v[1] * run->heading[1] +
+                               v[2] * run->heading[2]);
+    }
+    if (!finite_state(run)) finite = 0;
+    double e = mech_energy(run);
+    if (e0 < -0.5) e0 = e; /* after the first step: the drop onto the ground starts from rest */
+    work += p * h;
+    work_abs += fabs(p) * h;
+    double excess = (e - e0) - work;
+    last = excess;
+    if (excess > worst) {
+      worst = excess;
+      worst_t = run->t;
+    }
+  } while (o == SIM_RUNNING && finite);
+  const SimMetrics *m = sim_run_metrics(run);
+  /* allowance: the soft contacts hold elastic energy and their ERP correction can release a
+   * little when a penetration is corrected: 2 % of M g r (the energy of lifting the rover by
+   * 2 % of a wheel radius), plus 3 % of the motors' gross work (the torque is applied over
+   * the step with the rate before it, an O(dt) error in the work integral) */
+  double allow = 0.02 * Mg * r + 0.03 * work_abs;
+  printf("%-12s %-16s %-9s %5.1f s: energy excess at most %+.3f J (at %.2f s; allowance %.3f J); "
+         "motor work %.1f J, dissipated %.1f J%s\n", rover, name, sim_outcome_name(m->outcome),
+         m->sim_time_s, worst, worst_t, allow, work, -last, finite ? "" : "  NON-FINITE STATE");
+  ENSURE(finite);
+  ENSURE(m->outcome != SIM_UNSTABLE);
+  ENSURE(worst <= allow);
+  sim_run_free(run);
+  sim_soils_free(ss);
+  sim_rover_free(rv);
+  sim_scenario_free(sc);
+}
+
+int main(int argc, char **argv) {
+  const char *rovers[] = {"exomars", "rocker_bogie", NULL};
+  if (argc > 1) rovers[0] = argv[1], rovers[1] = NULL;
+  for (int r = 0; rovers[r]; r++) {
+    if (argc > 2)
+      for (int i = 2; i < argc; i++) check(rovers[r], argv[i]);
+    else
+      for (int i = 0; k_scenarios[i]; i++) check(rovers[r], k_scenarios[i]);
+  }
+  return ENSURE_DONE();
+}
