@@ -5,7 +5,9 @@
  * contacts (below). Usage: test_scenarios [ROVER] [SCENARIO...] */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "ensure.h"
 #include "testutil.h"
@@ -108,7 +110,68 @@ static void check(const char *rover, const char *name) {
   sim_scenario_free(sc);
 }
 
+/* an elevation model from a CSV file, on rigid ground: a 0.1 m ridge across the path, end
+ * to end through a scenario file that names it relative to itself */
+static void dem(void) {
+  char dir[] = "/tmp/roverlab-dem-XXXXXX";
+  ENSURE(mkdtemp(dir) != NULL);
+  char csv[256], json[256];
+  snprintf(csv, sizeof csv, "%s/ridge.csv", dir);
+  snprintf(json, sizeof json, "%s/ridge.json", dir);
+  FILE *f = fopen(csv, "w");
+  /* 41 x 21 heights at 0.1 m: 4 m along x, 2 m along y; a ridge of 0.1 m at x = 2 m */
+  for (int j = 20; j >= 0; j--)
+    for (int i = 0; i <= 40; i++) {
+      double x = 0.1 * i, h = 0.1 * exp(-(x - 2) * (x - 2) / (2 * 0.15 * 0.15));
+      fprintf(f, "%.5f%s", h, i < 40 ? "," : "\n");
+    }
+  fclose(f);
+  f = fopen(json, "w");
+  fprintf(f, "{\"name\": \"ridge\", \"rover\": \"exomars\", \"ground\": {\"type\": \"plane\", "
+             "\"friction\": 0.8}, \"terrain\": {\"length_m\": 5, \"width_m\": 2.4, \"cell_m\": 0.02, "
+             "\"centre_m\": [1.0, 0], \"relief\": {\"type\": \"dem\", \"file\": \"ridge.csv\", "
+             "\"cell_m\": 0.1, \"origin_m\": [-0.5, -1.0]}}, \"drive\": {\"speed_m_s\": 0.05}, "
+             "\"duration_s\": 60, \"goal_m\": 2.0}\n");
+  fclose(f);
+  char err[2048];
+  SimScenario *sc = sim_scenario_load(json, NULL, 0, NULL, err, sizeof err);
+  ENSURE(sc != NULL);
+  if (!sc) {
+    fprintf(stderr, "%s\n", err);
+    return;
+  }
+  SimRover *rv = tu_rover("exomars", NULL, 0);
+  SimSoilSet *ss = tu_soils(sc, 0);
+  SimRunOptions opt = {NULL, 0, ss};
+  SimRun *run = tu_run(rv, sc, &opt);
+  /* the ridge is in the grid: model x = 2 m is world x = 1.5 m */
+  double top = terra_hf_height(run->hf, 1.5, 0), side = terra_hf_height(run->hf, 0.5, 0);
+  double zmax = 0;
+  while (sim_run_step(run) == SIM_RUNNING) {
+    const dReal *p = dBodyGetPosition(run->body[rv->wheel[0].body]);
+    if (p[2] - rv->wheel[0].radius_m > zmax) zmax = p[2] - rv->wheel[0].radius_m;
+  }
+  const SimMetrics *m = sim_run_metrics(run);
+  printf("elevation model: ridge %.4f m in the grid (flat %.4f m); front wheel rose %.3f m; %s "
+         "after %.3f m\n", top, side, zmax, sim_outcome_name(m->outcome), m->distance_m);
+  ENSURE_NEAR(top, 0.1, 0.005); /* the grid's bilinear of the model's bilinear */
+  ENSURE_NEAR(side, 0.0, 1e-4);
+  ENSURE(zmax > 0.08);          /* the wheel went over the ridge */
+  ENSURE(m->outcome == SIM_COMPLETED);
+  sim_run_free(run);
+  sim_soils_free(ss);
+  sim_rover_free(rv);
+  sim_scenario_free(sc);
+  remove(csv);
+  remove(json);
+  rmdir(dir);
+}
+
 int main(int argc, char **argv) {
+  if (argc > 1 && strcmp(argv[1], "dem") == 0) {
+    dem();
+    return ENSURE_DONE();
+  }
   const char *rovers[] = {"exomars", "rocker_bogie", NULL};
   if (argc > 1) rovers[0] = argv[1], rovers[1] = NULL;
   for (int r = 0; rovers[r]; r++) {
