@@ -529,10 +529,7 @@ SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOp
   dWorldSetContactSurfaceLayer(run->world, 1e-4);
   dWorldSetAutoDisableFlag(run->world, 0);
   if (build_soil(run, err, err_size)) {
-    dJointGroupDestroy(run->contact_group);
-    dWorldDestroy(run->world);
-    dCloseODE();
-    free(run);
+    sim_run_free(run); /* what build_soil made so far, and the world */
     return NULL;
   }
   start_transform(run);

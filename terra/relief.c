@@ -299,7 +299,8 @@ int terra_dem_load_png(const char *path, double cell_m, double z0_m, double rang
   int rc = -1;
   c.fp = fopen(path, "rb");
   if (!c.fp) {
-    snprintf(err, err_size, "%s: cannot open: %s", path, strerror(errno));
+    snprintf(err, err_size, "%s: cannot open: %s: expected a readable 16-bit greyscale PNG",
+             path, strerror(errno));
     return -1;
   }
   png_byte sig[8];
@@ -421,7 +422,8 @@ int terra_dem_load_csv(const char *path, double cell_m, TerraDem *out, char *err
   }
   FILE *fp = fopen(path, "r");
   if (!fp) {
-    snprintf(err, err_size, "%s: cannot open: %s", path, strerror(errno));
+    snprintf(err, err_size, "%s: cannot open: %s: expected a readable CSV grid of heights",
+             path, strerror(errno));
     return -1;
   }
   TerraCsvGrid g = {NULL, 0, 0};

@@ -200,7 +200,7 @@ add_test(NAME cli_dem_csv_ragged COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "scenario_dem_ragged.json: $.terrain.relief.file:" "bad/dem_ragged.csv:" "line 3: 3 values" "expected 4 like line 2"
   -- sim ${ROVERLAB_CLI_BAD}/scenario_dem_ragged.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/dem_csv_ragged)
 add_test(NAME cli_dem_missing_file COMMAND ${ROVERLAB_CLI_EXPECT} 2
-  "scenario_dem_missing.json: $.terrain.relief.file:" "bad/no_such_dem.png:" "cannot open"
+  "scenario_dem_missing.json: $.terrain.relief.file:" "bad/no_such_dem.png:" "cannot open" "expected a readable 16-bit greyscale PNG"
   -- sim ${ROVERLAB_CLI_BAD}/scenario_dem_missing.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/dem_missing_file)
 add_test(NAME cli_variation_unknown_name COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "scenario_unknown_variation.json: $.variations.densty:" "unknown name \"densty\"" "expected soil, gravity or a parameter of $.parameters"
