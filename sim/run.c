@@ -433,6 +433,84 @@ static int build_stones(SimRun *run, char *err, size_t err_size) {
   return 0;
 }
 
+/* the initial state: hinge joints turned from nominal (each turns the solids on its child
+ * side about its axis; a joint in a closed loop cannot turn alone and is refused), then the
+ * rover moving at the initial speed along its heading, wheels rolling */
+static int initial_state(SimRun *run, char *err, size_t err_size) {
+  const SimScenario *sc = run->sc;
+  const SimRover *rv = run->rv;
+  for (int q = 0; q < sc->ninit_joint; q++) {
+    const char *name = sc->init_joint[q].name;
+    int ji = -1;
+    for (int i = 0; i < rv->njoint; i++)
+      if (strcmp(rv->joint[i].name, name) == 0) ji = i;
+    if (ji < 0 || rv->joint[ji].type != SIM_JOINT_HINGE) {
+      snprintf(err, err_size, "%s: $.initial.joints_deg.%s: expected a hinge joint of rover %s",
+               sc->file, name, rv->family);
+      return -1;
+    }
+    if (run->welded[ji]) {
+      snprintf(err, err_size, "%s: $.initial.joints_deg.%s: the joint is held at its target "
+               "(welded): expected a passive or driven hinge", sc->file, name);
+      return -1;
+    }
+    /* the solids on the child side: reachable from the child without crossing this joint */
+    int side[SIM_MAX_BODIES] = {0}, stack[SIM_MAX_BODIES], top = 0;
+    int cs = run->group[rv->joint[ji].child], ps = run->group[rv->joint[ji].parent];
+    side[cs] = 1;
+    stack[top++] = cs;
+    while (top > 0) {
+      int a = stack[--top];
+      for (int i = 0; i < rv->njoint; i++) {
+        if (i == ji || run->welded[i]) continue;
+        int u = run->group[rv->joint[i].child], v = run->group[rv->joint[i].parent];
+        int nb = u == a ? v : (v == a ? u : -1);
+        if (nb >= 0 && !side[nb]) {
+          side[nb] = 1;
+          stack[top++] = nb;
+        }
+      }
+    }
+    if (side[ps]) {
+      snprintf(err, err_size, "%s: $.initial.joints_deg.%s: the joint is in a closed loop "
+               "(its child side reaches its parent through other joints): expected a joint "
+               "whose angle can be set alone", sc->file, name);
+      return -1;
+    }
+    dJointID id = run->joint[ji];
+    dVector3 anc, ax;
+    dJointGetHingeAnchor(id, anc);
+    dJointGetHingeAxis(id, ax);
+    /* the hinge angle is child relative to parent about the axis: turn the child side */
+    dMatrix3 Rq;
+    dRFromAxisAndAngle(Rq, ax[0], ax[1], ax[2], sc->init_joint[q].angle_rad);
+    for (int si = 0; si < run->nsolid; si++) {
+      if (!side[si]) continue;
+      dBodyID b = run->solid[si];
+      const dReal *p = dBodyGetPosition(b);
+      dVector3 d = {p[0] - anc[0], p[1] - anc[1], p[2] - anc[2], 0}, dr;
+      dMultiply0_331(dr, Rq, d);
+      dBodySetPosition(b, anc[0] + dr[0], anc[1] + dr[1], anc[2] + dr[2]);
+      dMatrix3 Rn;
+      dMultiply0_333(Rn, Rq, dBodyGetRotation(b));
+      dBodySetRotation(b, Rn);
+    }
+  }
+  if (sc->init_speed_m_s > 0) {
+    double v = sc->init_speed_m_s;
+    for (int si = 0; si < run->nsolid; si++)
+      dBodySetLinearVel(run->solid[si], v * run->heading[0], v * run->heading[1],
+                        v * run->heading[2]);
+    for (int w = 0; w < rv->nwheel; w++) {
+      double ax[3];
+      hinge_axis(run, rv->wheel[w].joint, ax);
+      double om = v / rv->wheel[w].radius_m;
+      dBodySetAngularVel(run->body[rv->wheel[w].body], om * ax[0], om * ax[1], om * ax[2]);
+    }
+  }
+  return 0;
+}
+
 /* the deformable terrain of a soft-soil scenario */
 static int build_soil(SimRun *run, char *err, size_t err_size) {
   const SimScenario *sc = run->sc;
@@ -559,6 +637,14 @@ SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOp
   run->m.force_angle_min = INFINITY;
   run->m.nwheel = rv->nwheel;
   run->m.outcome = SIM_RUNNING;
+  if (initial_state(run, err, err_size)) {
+    sim_run_free(run);
+    return NULL;
+  }
+  for (int i = 0; i < run->nsolid; i++) {
+    const dReal *v = dBodyGetLinearVel(run->solid[i]);
+    for (int k = 0; k < 3; k++) run->vel_prev[i][k] = v[k];
+  }
   warm_up(run);
   run->soil_wall_s = 0;
   run->ode_wall_s = 0;
@@ -590,6 +676,7 @@ const SimMetrics *sim_run_metrics(const SimRun *run) { return &run->m; }
 static double speed_command(const SimRun *run) {
   const SimScenario *sc = run->sc;
   double td = run->t - sc->settle_s;
+  if (sc->init_speed_m_s > 0) return sc->speed_m_s; /* it starts moving: no hold, no ramp */
   if (td <= 0) return 0;
   if (sc->ramp_s > 0 && td < sc->ramp_s) return sc->speed_m_s * td / sc->ramp_s;
   return sc->speed_m_s;

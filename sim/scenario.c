@@ -40,7 +40,8 @@ static const char *const k_keys[] = {"name", "description", "rover", "parameters
                                      "settle_s", "dt_s", "goal_m", "stuck", "tipped_deg",
                                      "max_wall_s", "telemetry_hz", "solver_iterations", "held_joints",
                                      "soil", "model", "terrain", "drawbar", "stones", "variations",
-                                     NULL};
+                                     "initial", NULL};
+static const char *const k_initial_keys[] = {"speed_m_s", "joints_deg", NULL};
 static const char *const k_terrain_keys[] = {"length_m", "width_m", "cell_m", "centre_m",
                                              "slices", "berm_fraction", "patches", "relief",
                                              NULL};
@@ -396,6 +397,28 @@ static int load_scenario(SimJsonCtx *c, const cJSON *root, const SimOverride *ov
   }
   s->start_yaw_rad = yaw * DEG;
   if (read_soft_ground(c, p, root, s)) return -1;
+  const cJSON *ini = cJSON_GetObjectItemCaseSensitive(root, "initial");
+  if (ini) {
+    if (sim_json_check_keys(c, ini, "$.initial", k_initial_keys) ||
+        sim_json_value(c, p, ini, "speed_m_s", "$.initial", 0, 0, SIM_NONNEG, "m/s", &s->init_speed_m_s))
+      return -1;
+    const cJSON *jd = cJSON_GetObjectItemCaseSensitive(ini, "joints_deg");
+    if (jd) {
+      if (sim_json_expect_object(c, jd, "$.initial.joints_deg")) return -1;
+      for (const cJSON *it = jd->child; it; it = it->next) {
+        char pp[160];
+        sim_json_path_key(pp, sizeof pp, "$.initial.joints_deg", it->string);
+        if (s->ninit_joint >= 16) return sim_json_fail(c, pp, "more than 16 joints: expected fewer");
+        if (strlen(it->string) >= sizeof s->init_joint[0].name)
+          return sim_json_fail(c, pp, "name too long: expected a joint name of the rover");
+        double deg;
+        if (sim_json_value(c, p, jd, it->string, "$.initial.joints_deg", 1, 0, SIM_ANY, "deg", &deg)) return -1;
+        if (!(fabs(deg) <= 90)) return sim_json_fail(c, pp, "value %g: expected an angle within [-90, 90] degrees", deg);
+        snprintf(s->init_joint[s->ninit_joint].name, sizeof s->init_joint[0].name, "%s", it->string);
+        s->init_joint[s->ninit_joint++].angle_rad = deg * DEG;
+      }
+    }
+  }
   /* drive command */
   const cJSON *dr = cJSON_GetObjectItemCaseSensitive(root, "drive");
   if (!dr) return sim_json_fail(c, "$.drive", "missing required field: expected {\"speed_m_s\": ...}");
@@ -416,6 +439,8 @@ static int load_scenario(SimJsonCtx *c, const cJSON *root, const SimOverride *ov
     return -1;
   if (s->dt_s > 0.05) return sim_json_fail(c, "$.dt_s", "value %g: expected a time step of at most 0.05 s", s->dt_s);
   if (s->settle_s >= s->duration_s) return sim_json_fail(c, "$.settle_s", "value %g: expected less than duration_s (%g)", s->settle_s, s->duration_s);
+  if (s->init_speed_m_s > 0 && s->settle_s > 0)
+    return sim_json_fail(c, "$.settle_s", "value %g: expected 0 with $.initial.speed_m_s (a rover that starts moving is not held to settle)", s->settle_s);
   if (iters > 1000 || iters != floor(iters)) return sim_json_fail(c, "$.solver_iterations", "value %g: expected a whole number from 1 to 1000", iters);
   s->solver_iterations = (int)iters;
   char held[16];

@@ -113,6 +113,14 @@ typedef struct SimScenario {
     char text[SIM_MAX_VARIANT_VALUES][32]; /* for soil and gravity */
   } var_axis[SIM_MAX_VARIANT_AXES];
   int variant;            /* the instance loaded, 0 = the scenario as written */
+  /* the initial state: the rover moving at init_speed (wheels rolling), and hinge joints
+   * turned from their nominal angle (the suspension's initial pose) */
+  double init_speed_m_s;
+  int ninit_joint;
+  struct {
+    char name[64];
+    double angle_rad;
+  } init_joint[16];
   /* drawbar pull: a horizontal load on the chassis against the travel, in stages */
   int ndrawbar;
   double drawbar_N[SIM_MAX_DRAWBAR];

@@ -44,6 +44,7 @@ add_dependencies(test_scenarios rigid bekker_wong bekker_closed)
 add_test(NAME sim_default_scenarios_exomars COMMAND test_scenarios exomars)
 add_test(NAME sim_default_scenarios_rocker_bogie COMMAND test_scenarios rocker_bogie)
 add_test(NAME sim_elevation_model_scenario COMMAND test_scenarios dem)
+add_test(NAME sim_initial_state COMMAND test_scenarios initial)
 
 # a wheel against stones; contact states; soil volume with stones
 roverlab_test(test_rock sim/test_rock.c)

@@ -167,7 +167,57 @@ static void dem(void) {
   rmdir(dir);
 }
 
+/* the initial state: a joint turned from nominal, the rover moving from the start */
+static void initial(void) {
+  char err[2048];
+  const char *text =
+      "{\"name\": \"init\", \"rover\": \"exomars\", \"ground\": {\"type\": \"plane\", "
+      "\"friction\": 0.8}, \"initial\": {\"speed_m_s\": 0.05, \"joints_deg\": {\"side_pivot_l\": "
+      "3}}, \"start\": {\"position_m\": [0, 0, 0.06]}, \"drive\": {\"speed_m_s\": 0.05}, "
+      "\"settle_s\": 0, \"duration_s\": 5}";
+  SimScenario *sc = sim_scenario_load_text("init.json", text, strlen(text), NULL, 0, NULL, err,
+                                           sizeof err);
+  ENSURE(sc != NULL);
+  if (!sc) return;
+  SimRover *rv = tu_rover("exomars", NULL, 0);
+  SimRun *run = tu_run(rv, sc, NULL);
+  int ji = -1;
+  for (int i = 0; i < rv->njoint; i++)
+    if (strcmp(rv->joint[i].name, "side_pivot_l") == 0) ji = i;
+  ENSURE(ji >= 0);
+  double a0 = dJointGetHingeAngle(run->joint[ji]) / (M_PI / 180);
+  const dReal *v0 = dBodyGetLinearVel(run->body[0]);
+  double vx0 = v0[0];
+  sim_run_step(run);
+  double vx1 = dBodyGetLinearVel(run->body[0])[0];
+  printf("initial: side_pivot_l at %.6f deg (set 3), chassis vx %.4f m/s before the first step, "
+         "%.4f after it (set 0.05; the rover starts 6 cm up, in the air)\n", a0, vx0, vx1);
+  ENSURE_NEAR(a0, 3.0, 1e-6);
+  ENSURE_NEAR(vx0, 0.05, 1e-9);
+  ENSURE_NEAR(vx1, 0.05, 0.0025); /* 5 %: one step of free flight, the motors hold the speed */
+  sim_run_free(run);
+  sim_scenario_free(sc);
+  /* a joint in the differential's loop cannot turn alone */
+  const char *loop =
+      "{\"name\": \"loop\", \"rover\": \"rocker_bogie\", \"ground\": {\"type\": \"plane\", "
+      "\"friction\": 0.8}, \"initial\": {\"joints_deg\": {\"rocker_pivot_l\": 3}}, "
+      "\"drive\": {\"speed_m_s\": 0.05}, \"duration_s\": 5}";
+  sc = sim_scenario_load_text("loop.json", loop, strlen(loop), NULL, 0, NULL, err, sizeof err);
+  SimRover *rb = tu_rover("rocker_bogie", NULL, 0);
+  SimRun *bad = sim_run_create(rb, sc, NULL, err, sizeof err);
+  printf("loop: %s\n", bad ? "(created)" : err);
+  ENSURE(bad == NULL && strstr(err, "$.initial.joints_deg.rocker_pivot_l") &&
+         strstr(err, "closed loop"));
+  sim_rover_free(rb);
+  sim_scenario_free(sc);
+  sim_rover_free(rv);
+}
+
 int main(int argc, char **argv) {
+  if (argc > 1 && strcmp(argv[1], "initial") == 0) {
+    initial();
+    return ENSURE_DONE();
+  }
   if (argc > 1 && strcmp(argv[1], "dem") == 0) {
     dem();
     return ENSURE_DONE();
