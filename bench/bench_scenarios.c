@@ -11,50 +11,15 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "benchutil.h"
 #include "sim.h"
 
 #define TARGET_RTF 40.0
 
-static SimRover *rover(const char *family) {
-  char path[1024], err[2048];
-  snprintf(path, sizeof path, "%s/rovers/%s.json", ROVERLAB_ASSETS_BUILD, family);
-  SimRover *r = sim_rover_load(path, NULL, 0, err, sizeof err);
-  if (!r) {
-    fprintf(stderr, "%s\n", err);
-    exit(1);
-  }
-  return r;
-}
-
-static SimScenario *scenario(const char *name) {
-  char path[1024], err[2048];
-  snprintf(path, sizeof path, "%s/scenarios/%s.json", ROVERLAB_ASSETS_BUILD, name);
-  SimScenario *s = sim_scenario_load(path, NULL, 0, NULL, err, sizeof err);
-  if (!s) {
-    fprintf(stderr, "%s\n", err);
-    exit(1);
-  }
-  return s;
-}
-
-/* the scenario's soils, also for rigid relief ("hard", soil_implicit): NULL without a soil */
-static SimSoilSet *soils(const SimScenario *sc) {
-  if (!sc->soil[0]) return NULL;
-  char err[2048];
-  const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
-  SimSoilRequest req = {ROVERLAB_ASSETS_BUILD, dirs, NULL, NULL, 0, NULL, 0, NULL};
-  SimSoilSet *ss = sim_soils_load(sc, &req, err, sizeof err);
-  if (!ss) {
-    fprintf(stderr, "%s\n", err);
-    exit(1);
-  }
-  return ss;
-}
-
 /* best of 2 runs by wall time; returns its real-time factor */
 static double bench(const SimRover *rv, const char *name) {
-  SimScenario *sc = scenario(name);
-  SimSoilSet *ss = soils(sc);
+  SimScenario *sc = bu_scenario(name, NULL, 0);
+  SimSoilSet *ss = sc->soil[0] ? bu_soils(sc, NULL, NULL) : NULL;
   FILE *devnull = fopen("/dev/null", "w");
   SimRunOptions opt = {devnull, 0, ss};
   SimMetrics best;
@@ -98,7 +63,7 @@ int main(void) {
   CPU_ZERO(&set);
   if (cpu >= 0) CPU_SET(cpu, &set);
   int pinned = cpu >= 0 && sched_setaffinity(0, sizeof set, &set) == 0;
-  SimRover *rv = rover("exomars");
+  SimRover *rv = bu_rover("exomars");
   printf("== exomars on the default scenarios, default step, one core (%s), best of 2\n",
          pinned ? "pinned" : "not pinned");
   printf("%-16s %-11s %7s %7s %8s %8s %8s %8s  %-9s %6s\n", "scenario", "ground", "sim", "RTF",

@@ -8,33 +8,12 @@
 #include <string.h>
 
 #include "run_internal.h"
+#include "benchutil.h"
 #include "sim.h"
 
-static SimRover *rover(const char *family) {
-  char path[1024], err[2048];
-  snprintf(path, sizeof path, "%s/rovers/%s.json", ROVERLAB_ASSETS_BUILD, family);
-  SimRover *r = sim_rover_load(path, NULL, 0, err, sizeof err);
-  if (!r) {
-    fprintf(stderr, "%s\n", err);
-    exit(1);
-  }
-  return r;
-}
-
-static SimScenario *scenario(const char *name, const SimOverride *o, int n) {
-  char path[1024], err[2048];
-  snprintf(path, sizeof path, "%s/scenarios/%s.json", ROVERLAB_ASSETS_BUILD, name);
-  SimScenario *s = sim_scenario_load(path, o, n, NULL, err, sizeof err);
-  if (!s) {
-    fprintf(stderr, "%s\n", err);
-    exit(1);
-  }
-  return s;
-}
-
 static void speed(const char *family, const char *scen, double duration) {
-  SimRover *rv = rover(family);
-  SimScenario *sc = scenario(scen, NULL, 0);
+  SimRover *rv = bu_rover(family);
+  SimScenario *sc = bu_scenario(scen, NULL, 0);
   sc->duration_s = duration;
   char err[512];
   FILE *f = fopen("/dev/null", "w");
@@ -63,8 +42,8 @@ static void speed(const char *family, const char *scen, double duration) {
 
 /* metrics at dt, dt/2, dt/4: the default step is converged when halving it moves each < 1 % */
 static void convergence(const char *family, const char *scen, const SimOverride *o, int n) {
-  SimRover *rv = rover(family);
-  SimScenario *sc = scenario(scen, o, n);
+  SimRover *rv = bu_rover(family);
+  SimScenario *sc = bu_scenario(scen, o, n);
   double dt0 = sc->dt_s;
   double prev[4] = {0};
   printf("%s on %s%s%s:\n", family, scen, n ? " " : "", n ? o[0].name : "");

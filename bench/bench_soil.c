@@ -12,6 +12,7 @@
 #include <time.h>
 
 #include "run_internal.h"
+#include "benchutil.h"
 #include "sim.h"
 #include "soils.h"
 
@@ -21,43 +22,9 @@ static double now_s(void) {
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-static SimScenario *scenario(const char *name) {
-  char path[1024], err[2048];
-  snprintf(path, sizeof path, "%s/scenarios/%s.json", ROVERLAB_ASSETS_BUILD, name);
-  SimScenario *s = sim_scenario_load(path, NULL, 0, NULL, err, sizeof err);
-  if (!s) {
-    fprintf(stderr, "%s\n", err);
-    exit(1);
-  }
-  return s;
-}
-
-static SimRover *rover(const char *family) {
-  char path[1024], err[2048];
-  snprintf(path, sizeof path, "%s/rovers/%s.json", ROVERLAB_ASSETS_BUILD, family);
-  SimRover *r = sim_rover_load(path, NULL, 0, err, sizeof err);
-  if (!r) {
-    fprintf(stderr, "%s\n", err);
-    exit(1);
-  }
-  return r;
-}
-
-static SimSoilSet *soils(const SimScenario *sc, const char *soil, const char *model) {
-  char err[2048];
-  const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
-  SimSoilRequest req = {ROVERLAB_ASSETS_BUILD, dirs, soil, model, 0, NULL, 0, NULL};
-  SimSoilSet *ss = sim_soils_load(sc, &req, err, sizeof err);
-  if (!ss) {
-    fprintf(stderr, "%s\n", err);
-    exit(1);
-  }
-  return ss;
-}
-
 /* one slice, the exomars wheel at its static load on LETE sand, mid slip */
 static void slice_speed(const char *model) {
-  SimSoilSet *ss = soils(NULL, "lete_sand", model);
+  SimSoilSet *ss = bu_soils(NULL, "lete_sand", model);
   const TerraSoilEntry *e = &ss->table.e[0];
   TerraSliceIn in;
   memset(&in, 0, sizeof in);
@@ -86,11 +53,11 @@ static void slice_speed(const char *model) {
 /* best of 3 runs; returns the wall time */
 static double run_speed(const char *scen, const char *soil, double duration, double dt,
                         SimMetrics *best) {
-  SimRover *rv = rover("exomars");
-  SimScenario *sc = scenario(scen);
+  SimRover *rv = bu_rover("exomars");
+  SimScenario *sc = bu_scenario(scen, NULL, 0);
   sc->duration_s = duration;
   if (dt > 0) sc->dt_s = dt;
-  SimSoilSet *ss = sc->soil[0] || soil ? soils(sc, soil, NULL) : NULL;
+  SimSoilSet *ss = sc->soil[0] || soil ? bu_soils(sc, soil, NULL) : NULL;
   SimRunOptions opt = {NULL, 0, ss};
   double best_wall = 1e30;
   char err[1024];
