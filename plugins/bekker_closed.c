@@ -38,7 +38,13 @@ static void janosi(double x, double *g, double *dg) {
 static int bc_slice(const TerraSoil *soil, const double *param, const TerraSliceIn *in,
                     TerraSliceOut *out) {
   (void)param;
-  memset(out, 0, sizeof *out);
+  /* write no more of *out than the host has (a newer header may have grown it) */
+  size_t out_n = sizeof *out;
+  if (in->struct_size >= offsetof(TerraSliceIn, out_size) + sizeof in->out_size &&
+      in->out_size > 0 && in->out_size < out_n)
+    out_n = in->out_size;
+  if (out_n < sizeof *out) return -1; /* a host with a smaller TerraSliceOut than version 1 */
+  memset(out, 0, out_n);
   double r = in->r_m, th1 = in->theta1_rad, s = in->slip, tb = in->tan_beta;
   out->shear_radius_m = r;
   if (!(th1 > 0) || !(r > 0) || !(in->ds_m > 0) || !(in->b_m > 0)) return 0;

@@ -81,10 +81,16 @@ static void stress_slopes(const Law *L, double zloc, double sig, double *dz, dou
 
 static int bw_slice(const TerraSoil *soil, const double *param, const TerraSliceIn *in,
                     TerraSliceOut *out) {
-  memset(out, 0, sizeof *out);
+  /* write no more of *out than the host has (a newer header may have grown it) */
+  size_t out_n = sizeof *out;
+  if (in->struct_size >= offsetof(TerraSliceIn, out_size) + sizeof in->out_size &&
+      in->out_size > 0 && in->out_size < out_n)
+    out_n = in->out_size;
+  if (out_n < sizeof *out) return -1; /* a host with a smaller TerraSliceOut than version 1 */
+  memset(out, 0, out_n);
   double r = in->r_m, th1 = in->theta1_rad, s = in->slip;
   out->shear_radius_m = r;
-  if (!(th1 > 0) || !(r > 0) || !(in->ds_m > 0)) return 0;
+  if (!(th1 > 0) || !(r > 0) || !(in->ds_m > 0) || !(in->b_m > 0)) return 0;
   int degenerate = 0;
   if (th1 > 0.5 * M_PI) { /* buried past the axle: the arc model ends at the axle height */
     th1 = 0.5 * M_PI;
@@ -103,12 +109,15 @@ static int bw_slice(const TerraSoil *soil, const double *param, const TerraSlice
   L.n = soil->n;
   L.n1s = 0;
   L.dlnk_ds = L.dn1s_ds = 0;
-  /* hosts older than the sinkage_slip field give none: use the slip */
-  double ss = in->struct_size >= offsetof(TerraSliceIn, sinkage_slip) + sizeof in->sinkage_slip
-                  ? in->sinkage_slip : s;
+  /* the host's slip-sinkage slip when it gives one (held over the step: no slip derivative),
+   * else the slip */
+  int given = in->struct_size >= offsetof(TerraSliceIn, sinkage_slip_given) +
+                                     sizeof in->sinkage_slip_given &&
+              in->sinkage_slip_given;
+  double ss = given ? in->sinkage_slip : s;
   if (ss > 1) ss = 1;
   if (param[P_SLIP_SINKAGE] > 0.5 && ss > 0) {
-    double fade = s > 0 ? ss / s : 1; /* d ss / d s at a given speed */
+    double fade = given ? 0 : 1; /* d ss / d s */
     if (soil->slip_sinkage == TERRA_SLIP_SINKAGE_DING) {
       L.n1s = soil->n1 * ss;
       L.dn1s_ds = soil->n1 * fade;

@@ -526,6 +526,7 @@ static int build_soil(SimRun *run, char *err, size_t err_size) {
     return -1;
   }
   run->soils = ss;
+  if (ss->table.e[0].model->flags & TERRA_MODEL_RIGID) run->grid_has_rigid = 1;
   char herr[256];
   run->hf = terra_hf_create(&sc->ground, sc->terrain_centre[0], sc->terrain_centre[1],
                             sc->terrain_length_m, sc->terrain_width_m, sc->terrain_cell_m, 0,
@@ -535,11 +536,8 @@ static int build_soil(SimRun *run, char *err, size_t err_size) {
     return -1;
   }
   for (int p = 0; p < sc->npatch; p++) {
-    int id = 0;
-    for (int i = 0; i < ss->n; i++)
-      if (strcmp(ss->soil[i].name, sc->patch[p].soil) == 0 ||
-          strcmp(ss->soil[i].file, sc->patch[p].soil) == 0)
-        id = i;
+    int id = ss->patch_soil[p];
+    if (ss->table.e[id].model->flags & TERRA_MODEL_RIGID) run->grid_has_rigid = 1;
     terra_hf_set_soil_rect(run->hf, sc->patch[p].x_m[0], sc->patch[p].x_m[1], sc->patch[p].y_m[0],
                            sc->patch[p].y_m[1], (uint8_t)id);
   }
@@ -772,6 +770,7 @@ static void add_contact(SimRun *run, int b, const dContactGeom *cg, double mu, i
   dJointSetFeedback(cj, &run->contact_fb[ci]);
   run->contact_body[ci] = b;
   run->contact_rock[ci] = rock;
+  run->contact_mu[ci] = mu;
   for (int q = 0; q < 3; q++) {
     run->contact_pos[ci][q] = cg->pos[q];
     run->contact_normal[ci][q] = cg->normal[q];
@@ -819,19 +818,22 @@ static void rigid_wheel_contacts(SimRun *run, int b, int w) {
   for (int s = 0; s < ns; s++) {
     double y = -0.5 * b_m + (s + 0.5) * b_m / ns;
     double best = 0, bp[3] = {0, 0, 0};
+    const TerraSoilEntry *se = NULL;
     for (double th = -70; th <= 70.0001; th += RIM_STEP_DEG) {
       double ct = cos(th * DEG), st = sin(th * DEG), p[3];
       for (int k = 0; k < 3; k++) p[k] = c[k] + y * a[k] + r * (ct * dn[k] + st * fw[k]);
       double gap = terra_hf_height(hf, p[0], p[1]) - p[2];
-      if (gap > best) {
-        best = gap;
-        memcpy(bp, p, sizeof bp);
-      }
+      if (!(gap > best)) continue;
+      /* only rigid ground: the rim in soft soil is terra's (a rock face ahead of a wheel in
+       * sand is met here, by the rim's front) */
+      int sid = terra_hf_soil_at(hf, p[0], p[1], 0);
+      const TerraSoilEntry *e = &run->soils->table.e[sid < run->soils->table.n ? sid : 0];
+      if (!(e->model->flags & TERRA_MODEL_RIGID)) continue;
+      best = gap;
+      se = e;
+      memcpy(bp, p, sizeof bp);
     }
-    if (!(best > 0)) continue;
-    int sid = terra_hf_soil_at(hf, bp[0], bp[1], 0);
-    const TerraSoilEntry *se = &run->soils->table.e[sid < run->soils->table.n ? sid : 0];
-    if (!(se->model->flags & TERRA_MODEL_RIGID)) continue;
+    if (!(best > 0) || !se) continue;
     double n[3];
     terra_hf_normal(hf, bp[0], bp[1], n);
     dContactGeom cg;
@@ -854,7 +856,7 @@ static void collide(SimRun *run) {
   dContactGeom cg[8];
   for (int b = 0; b < rv->nbody; b++) {
     if (!run->geom[b]) continue;
-    if (run->hf_data && run->is_wheel[b]) {
+    if (run->hf && run->is_wheel[b] && (run->hf_data || run->grid_has_rigid)) {
       rigid_wheel_contacts(run, b, run->wheel_of[b]);
       if (run->stone_space) {
         StoneHit sh = {run, b};
@@ -868,18 +870,15 @@ static void collide(SimRun *run) {
          * box is clear above the highest node (the chassis, nearly always) */
         dReal aabb[6];
         dGeomGetAABB(run->geom[b], aabb);
-        if (aabb[4] > run->hf_top + 0.01) continue;
+        if (aabb[4] > run->hf_top + 0.05) continue; /* margin: deposits pile up a little */
       }
       int n = dCollide(run->geom[b], run->ground[g], 8, cg, sizeof cg[0]);
       for (int k = 0; k < n; k++) {
+        /* on the grid a wheel meets the ground through terra (soft soil) and the rim
+         * contacts (rigid soil); ODE's ground geoms only beyond it */
+        if (run->hf && run->is_wheel[b] && terra_hf_node(run->hf, cg[k].pos[0], cg[k].pos[1]) >= 0)
+          continue;
         double mu = run->sc->mu;
-        if (run->hf && run->is_wheel[b]) {
-          /* a wheel meets the rigid ground only where the soil is rigid */
-          int sid = terra_hf_soil_at(run->hf, cg[k].pos[0], cg[k].pos[1], 0);
-          const TerraSoilEntry *se = &run->soils->table.e[sid < run->soils->table.n ? sid : 0];
-          if (!(se->model->flags & TERRA_MODEL_RIGID)) continue;
-          if (!run->sc->soil_implicit) mu = se->soil.mu;
-        }
         add_contact(run, b, &cg[k], mu, 0);
       }
     }
@@ -943,6 +942,7 @@ static void read_wheels(SimRun *run) {
     }
     if (run->w_contact[w] == SIM_CONTACT_NONE) continue;
     double nn = sqrt(dot3(nsum, nsum));
+    if (!(nn > 1e-9)) continue; /* normals that cancel: no defined heading */
     double n[3] = {nsum[0] / nn, nsum[1] / nn, nsum[2] / nn};
     if (dot3(fsum, n) < 0)
       for (int k = 0; k < 3; k++) n[k] = -n[k];
@@ -983,7 +983,7 @@ static void contact_states(SimRun *run) {
       if (run->contact_rock[c]) rock = 1;
       else rigid = 1;
       double ft[3] = {f[0] - fn * nrm[0], f[1] - fn * nrm[1], f[2] - fn * nrm[2]};
-      double mu = run->contact_rock[c] ? run->sc->stone_mu : run->sc->mu;
+      double mu = run->contact_mu[c];
       if (sqrt(dot3(ft, ft)) >= 0.98 * mu * fabs(fn)) slipping = 1;
     }
     int st = SIM_CONTACT_NONE;

@@ -48,6 +48,7 @@ typedef struct SimRun {
 
   dHeightfieldDataID hf_data;        /* ODE's heightfield over the grid, when relief needs it */
   double hf_top;                     /* its highest node at the start [m] */
+  int grid_has_rigid;                /* some node of the grid is rigid ground */
   /* stones: convex geoms in their own space (broad phase) */
   TerraStone *stones;
   int nstone;
@@ -57,6 +58,7 @@ typedef struct SimRun {
   /* contacts of the last step */
   int ncontact;
   int contact_rock[SIM_MAX_CONTACTS];     /* with a stone */
+  double contact_mu[SIM_MAX_CONTACTS];    /* its friction coefficient */
   int contact_body[SIM_MAX_CONTACTS];
   dJointFeedback contact_fb[SIM_MAX_CONTACTS];
   double contact_pos[SIM_MAX_CONTACTS][3];

@@ -94,7 +94,8 @@ SimSoilSet *sim_soils_load(const SimScenario *sc, const SimSoilRequest *req, cha
   if (req->textbook) set->table.berm_fraction = 0;
   if (add_soil(set, base, req, err, err_size) < 0) goto fail;
   for (int p = 0; sc && p < sc->npatch; p++)
-    if (add_soil(set, sc->patch[p].soil, req, err, err_size) < 0) goto fail;
+    if ((set->patch_soil[p] = add_soil(set, sc->patch[p].soil, req, err, err_size)) < 0)
+      goto fail;
   return set;
 fail:
   sim_soils_free(set);

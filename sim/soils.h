@@ -11,6 +11,7 @@ struct SimSoilSet {
   SimSoil soil[TERRA_MAX_SOILS];      /* [0] is the scenario's soil, then its patches' */
   TerraModel model[TERRA_MAX_SOILS];  /* the plugin each soil uses */
   TerraSoilTable table;               /* what terra reads */
+  int patch_soil[SIM_MAX_PATCHES];    /* soil index of each of the scenario's patches */
 };
 
 /* resolves a soil name to its file path into buf */

@@ -71,12 +71,17 @@ typedef struct TerraSliceIn {
                              soil toward +axle / -axle (lateral bulldozing); 0 otherwise */
   int32_t grouser_count;
   double grouser_height_m;
-  double sinkage_slip;    /* the slip the slip-sinkage law uses: the slip, faded out as the
-                             wheel comes to rest (a wheel that does not travel does not dig) */
+  double sinkage_slip;    /* the slip the slip-sinkage law uses when sinkage_slip_given is set:
+                             the host's slip state, faded out as the wheel comes to rest (a
+                             wheel that does not travel does not dig) */
   double resting;         /* 0 for a wheel rolling or spinning forward (the classic arc),
                              rising to 1 as it comes to rest: a wheel at rest is pressed
                              symmetrically (peak at the bottom, exit angle = entry angle), so
                              it is not pushed back by a rolling resistance it does not have */
+  int32_t sinkage_slip_given; /* nonzero: sinkage_slip holds the slip for slip-sinkage (held
+                                 fixed over the step); 0: the plugin uses slip */
+  uint32_t out_size;      /* bytes of TerraSliceOut the host provides (0: the version-1 size);
+                             a plugin writes no more than that */
 } TerraSliceIn;
 
 /* the slice's resultants, in the local terrain frame: x along travel, z the terrain normal,

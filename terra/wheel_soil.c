@@ -134,6 +134,10 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
   if (st->has_last) {
     double dc[3] = {in->c[0] - st->last_c[0], in->c[1] - st->last_c[1], in->c[2] - st->last_c[2]};
     travel = fabs(dot3(dc, d));
+    /* the pressed-surface references follow the local plane to where the wheel is now, so that
+     * going down a slope is not taken for the ground falling away */
+    double nz = n[2] > 0.2 ? n[2] : 0.2, dz = -(n[0] * dc[0] + n[1] * dc[1]) / nz;
+    for (int k = 0; k < ns; k++) st->surf[k] += dz;
   }
   memcpy(st->last_c, in->c, sizeof st->last_c);
   st->has_last = 1;
@@ -159,7 +163,7 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
   double rolling = fmin(1.0, fmax(0.0, fmax(vx, rw)) / V_ROLL);
 
   double ds = b / ns;
-  double th_min = asin(fmin(0.99, 1.5 * M_SQRT2 * hf->cell_m / r));
+  double th_min = fmin(asin(fmin(0.99, 1.5 * M_SQRT2 * hf->cell_m / r)), 0.5 * THETA_MAX);
   double T = 0, dT = 0, Fy = 0, dFy = 0, cap = 0, fz = 0, fx = 0, rs_sum = 0, kz = 0;
   TerraSliceIn prev_in;
   TerraSliceOut prev_out;
@@ -216,6 +220,8 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
     si.theta1_rad = th1;
     si.slip = s;
     si.sinkage_slip = dig;
+    si.sinkage_slip_given = 1;
+    si.out_size = sizeof(TerraSliceOut);
     si.resting = 1 - rolling;
     si.tan_beta = tb;
     si.gravity_m_s2 = in->gravity_m_s2;
@@ -235,6 +241,7 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
     si.grouser_height_m = in->grouser_height_m;
     /* neighbouring slices on even ground see the same inputs: evaluate once */
     TerraSliceOut so;
+    memset(&so, 0, sizeof so);
     int rc;
     if (k > 0 && prev_ok && prev_se == se && memcmp(&si, &prev_in, sizeof si) == 0) {
       so = prev_out;
@@ -250,7 +257,9 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
     int finite = isfinite(so.fz_N) && isfinite(so.fx_N) && isfinite(so.fy_N) &&
                  isfinite(so.torque_Nm) && isfinite(so.dtorque_dslip) &&
                  isfinite(so.dfy_dtanbeta) && isfinite(so.shear_cap_N) &&
-                 isfinite(so.rebound_m) && isfinite(so.sinkage_m);
+                 isfinite(so.rebound_m) && isfinite(so.sinkage_m) &&
+                 isfinite(so.sigma_max_Pa) && isfinite(so.shear_radius_m) &&
+                 so.shear_radius_m >= 0 && so.shear_radius_m < 10 * r;
     /* a degenerate slice (buried past the model's arc, a wall, a non-finite result) is one
      * warning when it starts, not one per step while it lasts */
     int degen = rc || buried || !finite;
@@ -364,15 +373,17 @@ void terra_wheel_deform(TerraHeightfield *hf, const TerraSoilTable *soils,
       int k = (int)((eta + 0.5 * b) / ds);
       if (k < 0 || k >= ns || !st->active[k]) continue;
       int sid = hf->soil[node] < soils->n ? hf->soil[node] : 0;
-      if (soils->e[sid].model->flags & TERRA_MODEL_RIGID) continue;
+      int rigid = (soils->e[sid].model->flags & TERRA_MODEL_RIGID) != 0;
+      if (rigid && !(hf->dep[node] > 0)) continue;
       double target = -sqrt(r * r - xi * xi) + st->rebound[k];
       if (zeta <= target) continue;
       double dz = (zeta - target) / nz; /* lowering along the world vertical */
+      if (rigid && dz > hf->dep[node]) dz = hf->dep[node]; /* loose soil on rock: down to it */
       hf->h[node] -= (float)dz;
       /* the loose deposit goes first, then the soil below is compacted */
       double loose = hf->dep[node] < dz ? hf->dep[node] : dz;
       hf->dep[node] -= (float)loose;
-      hf->sink[node] += (float)(dz - loose);
+      hf->sink[node] += (float)((dz - loose) * nz); /* compaction, along the normal */
       double zu = hf->sink[node] + st->rebound[k];
       if (zu > hf->zu[node]) hf->zu[node] = (float)zu;
       if (st->sigma[k] > hf->pu[node]) hf->pu[node] = (float)st->sigma[k];
@@ -381,7 +392,8 @@ void terra_wheel_deform(TerraHeightfield *hf, const TerraSoilTable *soils,
       double vol = dz * area;
       hf->moved_m3 += vol;
       for (int ahead = 1; ahead <= BERM_CELLS; ahead++) {
-        double xa = r * sin(st->theta1[k]) + (ahead + 0.5) * cell;
+        /* beyond the bilinear stencil the entry angle reads (sqrt 2 cells) */
+        double xa = r * sin(st->theta1[k]) + (ahead + 1.5) * cell;
         double bx = in->c[0] + xa * d[0] + eta * a[0], by = in->c[1] + xa * d[1] + eta * a[1];
         deposit(hf, bx - r * n[0], by - r * n[1], berm * vol / BERM_CELLS);
       }
@@ -409,6 +421,8 @@ static void steady_sum(const TerraSoilEntry *e, const TerraWheelIn *in, double t
   si.theta1_rad = th1;
   si.slip = slip;
   si.sinkage_slip = slip;
+  si.sinkage_slip_given = 1;
+  si.out_size = sizeof(TerraSliceOut);
   si.resting = resting;
   si.gravity_m_s2 = in->gravity_m_s2;
   si.grouser_count = in->grouser_count;
