@@ -191,6 +191,31 @@ static void slope(void) {
     sim_scenario_free(sc);
   }
   for (int i = 0; i < 3; i++) ENSURE(out[i] == SIM_COMPLETED);
+  {
+    /* downhill the wheels brake (skid) and sink about as on the flat: going down a slope is
+     * not taken for the ground falling away under them */
+    SimOverride o = {"slope_deg", -10};
+    SimScenario *sc = tu_scenario("slope_soft", &o, 1);
+    SimSoilSet *ss;
+    SimRover *rv;
+    SimRun *run = soft_run(sc, &ss, &rv);
+    sim_run_to_end(run);
+    const SimMetrics *m = sim_run_metrics(run);
+    double Mg_sin = rv->mass_kg * run->gmag * sin(10 * M_PI / 180);
+    printf("downhill 10 deg: %s, mean slip %.3f, max sinkage %.2f mm, traction %.1f N "
+           "(-M g sin 10 deg = %.1f N)\n", sim_outcome_name(m->outcome), m->mean_slip,
+           1e3 * m->max_sinkage_m, m->traction_N, -Mg_sin);
+    ENSURE(m->outcome == SIM_COMPLETED);
+    ENSURE(m->mean_slip < 0);
+    ENSURE(m->max_sinkage_m < 1.3 * sink[0]);
+    /* the wheels hold the rover back with M g sin(alpha) at constant speed (5 %: the ramp
+     * and settling are in the mean) */
+    ENSURE_NEAR(m->traction_N / -Mg_sin, 1.0, 0.05);
+    sim_run_free(run);
+    sim_soils_free(ss);
+    sim_rover_free(rv);
+    sim_scenario_free(sc);
+  }
   ENSURE(slip[0] < slip[1] && slip[1] < slip[2]);
   ENSURE(out[3] == SIM_STUCK);
   /* digging in: the stuck rover sinks well past what it sank climbing within its limit */
