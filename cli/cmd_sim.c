@@ -133,7 +133,15 @@ int cmd_sim(int argc, char **argv) {
     sim_scenario_free(sc);
     return EXIT_BAD_INPUT;
   }
+  /* a rover path in the scenario file is relative to that file's folder */
+  char rjoined[1100];
   const char *rname = rover ? rover : sc->rover;
+  const char *slash = strrchr(spath, '/');
+  if (!rover && (strchr(sc->rover, '/') || strstr(sc->rover, ".json")) && sc->rover[0] != '/' &&
+      slash) {
+    snprintf(rjoined, sizeof rjoined, "%.*s/%s", (int)(slash - spath), spath, sc->rover);
+    rname = rjoined;
+  }
   if (cli_resolve(assets, "rovers", rname, rpath, sizeof rpath)) {
     char list[256] = {0};
     for (int i = 0; k_families[i]; i++)

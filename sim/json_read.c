@@ -84,11 +84,12 @@ cJSON *sim_json_load_file(SimJsonCtx *c, const char *path) {
     len += got;
     if (got == 0) break;
   }
-  int bad = ferror(f);
+  int bad = ferror(f), why = errno;
   fclose(f);
   if (bad) {
     free(buf);
-    sim_json_fail(c, "$", "read error: expected a readable JSON file");
+    sim_json_fail(c, "$", "read error (%s): expected a readable JSON file",
+                  why == EISDIR ? "it is a directory" : strerror(why));
     return NULL;
   }
   buf[len] = 0;
@@ -108,7 +109,7 @@ const char *sim_json_path_index(char *buf, size_t size, const char *path, int i)
 }
 
 /* short text of a JSON value for messages */
-static void describe(const cJSON *v, char *buf, size_t size) {
+void sim_json_describe(const cJSON *v, char *buf, size_t size) {
   if (!v) {
     snprintf(buf, size, "(missing)");
   } else if (cJSON_IsString(v)) {
@@ -157,14 +158,14 @@ int sim_json_check_keys(SimJsonCtx *c, const cJSON *obj, const char *path,
 int sim_json_expect_object(SimJsonCtx *c, const cJSON *obj, const char *path) {
   if (cJSON_IsObject(obj)) return 0;
   char d[96];
-  describe(obj, d, sizeof d);
+  sim_json_describe(obj, d, sizeof d);
   return sim_json_fail(c, path, "value %s: expected an object", d);
 }
 
 int sim_json_expect_array(SimJsonCtx *c, const cJSON *obj, const char *path) {
   if (cJSON_IsArray(obj)) return 0;
   char d[96];
-  describe(obj, d, sizeof d);
+  sim_json_describe(obj, d, sizeof d);
   return sim_json_fail(c, path, "value %s: expected an array", d);
 }
 
@@ -205,12 +206,12 @@ static int read_item(SimJsonCtx *c, const SimParams *params, const cJSON *v, con
       return -1;
     }
   } else {
-    describe(v, d, sizeof d);
+    sim_json_describe(v, d, sizeof d);
     return sim_json_fail(c, path, "value %s: expected %s%s%s%s", d, range_text(range),
                          params ? " or an expression" : "", unit ? " in " : "", unit ? unit : "");
   }
   if (!in_range(x, range)) {
-    describe(v, d, sizeof d);
+    sim_json_describe(v, d, sizeof d);
     if (cJSON_IsString(v))
       return sim_json_fail(c, path, "value %s = %.9g: expected %s%s%s", d, x, range_text(range),
                            unit ? " in " : "", unit ? unit : "");
@@ -250,7 +251,7 @@ int sim_json_vec(SimJsonCtx *c, const SimParams *params, const cJSON *obj, const
   }
   if (!cJSON_IsArray(v) || cJSON_GetArraySize(v) != n) {
     char d[96];
-    describe(v, d, sizeof d);
+    sim_json_describe(v, d, sizeof d);
     if (cJSON_IsArray(v))
       snprintf(d, sizeof d, "an array of %d items", cJSON_GetArraySize(v));
     return sim_json_fail(c, p, "value %s: expected an array of %d numbers", d, n);
@@ -276,7 +277,7 @@ int sim_json_string(SimJsonCtx *c, const cJSON *obj, const char *key, const char
   }
   if (!cJSON_IsString(v)) {
     char d[96];
-    describe(v, d, sizeof d);
+    sim_json_describe(v, d, sizeof d);
     return sim_json_fail(c, p, "value %s: expected a string", d);
   }
   if (strlen(v->valuestring) >= out_size)
@@ -298,7 +299,7 @@ int sim_json_bool(SimJsonCtx *c, const cJSON *obj, const char *key, const char *
   }
   if (!cJSON_IsBool(v)) {
     char d[96];
-    describe(v, d, sizeof d);
+    sim_json_describe(v, d, sizeof d);
     return sim_json_fail(c, p, "value %s: expected true or false", d);
   }
   *out = cJSON_IsTrue(v);

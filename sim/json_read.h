@@ -53,6 +53,9 @@ int sim_json_string(SimJsonCtx *c, const cJSON *obj, const char *key, const char
 int sim_json_bool(SimJsonCtx *c, const cJSON *obj, const char *key, const char *path,
                   int required, int dflt, int *out);
 
+/* a short description of a JSON value for messages: 12.5, "text", true, an object, ... */
+void sim_json_describe(const cJSON *v, char *buf, size_t size);
+
 /* "<path>.<key>" and "<path>[i]" into buf. */
 const char *sim_json_path_key(char *buf, size_t size, const char *path, const char *key);
 const char *sim_json_path_index(char *buf, size_t size, const char *path, int i);

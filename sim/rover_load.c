@@ -481,8 +481,11 @@ static int load_rover(SimJsonCtx *c, const cJSON *root, const SimOverride *ovr, 
         rc = sim_params_add_expr(r->params, it->string, it->valuestring, where, perr, sizeof perr);
       else if (cJSON_IsNumber(it))
         rc = sim_params_add_value(r->params, it->string, it->valuedouble, 0, where, perr, sizeof perr);
-      else
-        return sim_json_fail(c, pp, "value of the wrong type: expected an expression string or a number");
+      else {
+        char d[96];
+        sim_json_describe(it, d, sizeof d);
+        return sim_json_fail(c, pp, "value %s: expected an expression string or a number", d);
+      }
       if (rc) {
         c->failed = 1;
         snprintf(c->err, c->err_size, "%s", perr);

@@ -92,7 +92,11 @@ static int add_params(SimJsonCtx *c, SimParams *p, const cJSON *root) {
     for (const cJSON *it = pars->child; it; it = it->next) {
       char pp[128];
       sim_json_path_key(pp, sizeof pp, "$.parameters", it->string);
-      if (!cJSON_IsNumber(it)) return sim_json_fail(c, pp, "value of the wrong type: expected a number");
+      if (!cJSON_IsNumber(it)) {
+        char d[96];
+        sim_json_describe(it, d, sizeof d);
+        return sim_json_fail(c, pp, "value %s: expected a number", d);
+      }
       snprintf(where, sizeof where, "%s: %s", c->file, pp);
       if (sim_params_add_value(p, it->string, it->valuedouble, 1, where, perr, sizeof perr)) {
         c->failed = 1;
@@ -108,7 +112,11 @@ static int add_params(SimJsonCtx *c, SimParams *p, const cJSON *root) {
       char pp[128];
       sim_json_path_key(pp, sizeof pp, "$.derived", it->string);
       snprintf(where, sizeof where, "%s: %s", c->file, pp);
-      if (!cJSON_IsString(it)) return sim_json_fail(c, pp, "value of the wrong type: expected an expression string");
+      if (!cJSON_IsString(it)) {
+        char d[96];
+        sim_json_describe(it, d, sizeof d);
+        return sim_json_fail(c, pp, "value %s: expected an expression string", d);
+      }
       if (sim_params_add_expr(p, it->string, it->valuestring, where, perr, sizeof perr)) {
         c->failed = 1;
         snprintf(c->err, c->err_size, "%s", perr);

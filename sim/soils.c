@@ -18,6 +18,21 @@ static const char *const k_textbook_off[] = {"rebound", "slip_sinkage", "bulldoz
                                              NULL};
 
 static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req, char *err,
+                    size_t err_size);
+
+/* a soil named in a scenario file: a relative path is relative to that file's folder */
+static int add_scenario_soil(SimSoilSet *set, const SimScenario *sc, const char *name,
+                             const SimSoilRequest *req, char *err, size_t err_size) {
+  const char *slash = strrchr(sc->file, '/');
+  size_t n = strlen(name);
+  int is_path = strchr(name, '/') || (n > 5 && strcmp(name + n - 5, ".json") == 0);
+  if (!is_path || name[0] == '/' || !slash) return add_soil(set, name, req, err, err_size);
+  char joined[600];
+  snprintf(joined, sizeof joined, "%.*s/%s", (int)(slash - sc->file), sc->file, name);
+  return add_soil(set, joined, req, err, err_size);
+}
+
+static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req, char *err,
                     size_t err_size) {
   for (int i = 0; i < set->n; i++)
     if (strcmp(set->soil[i].name, name) == 0 || strcmp(set->soil[i].file, name) == 0) return i;
@@ -92,9 +107,12 @@ SimSoilSet *sim_soils_load(const SimScenario *sc, const SimSoilRequest *req, cha
   set->table.berm_fraction = sc ? sc->berm_fraction : 0.2;
   set->table.own_unloading = 0;
   if (req->textbook) set->table.berm_fraction = 0;
-  if (add_soil(set, base, req, err, err_size) < 0) goto fail;
+  int base_rc = req->soil && *req->soil ? add_soil(set, base, req, err, err_size)
+                                         : add_scenario_soil(set, sc, base, req, err, err_size);
+  if (base_rc < 0) goto fail;
   for (int p = 0; sc && p < sc->npatch; p++)
-    if ((set->patch_soil[p] = add_soil(set, sc->patch[p].soil, req, err, err_size)) < 0)
+    if ((set->patch_soil[p] = add_scenario_soil(set, sc, sc->patch[p].soil, req, err,
+                                                err_size)) < 0)
       goto fail;
   return set;
 fail:

@@ -234,3 +234,14 @@ set_tests_properties(
   cli_variation_unknown_name cli_variant_out_of_range cli_variant_zero cli_variant_not_a_number
   cli_scenarios_unknown cli_scenarios_list cli_scenarios_variants cli_sim_variant
   PROPERTIES LABELS "cli;scenario" TIMEOUT 120)
+
+# paths inside a scenario file are relative to that file, wherever roverlab runs
+add_test(NAME cli_scenario_relative_paths
+  COMMAND $<TARGET_FILE:roverlab> sim ${CMAKE_SOURCE_DIR}/tests/cli/rel/relative_paths.json
+          --assets ${CMAKE_SOURCE_DIR}/assets --out ${ROVERLAB_CLI_OUT}/relative_paths --quiet
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+# a directory where a file is expected: the message says so
+add_test(NAME cli_directory_as_file COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "tests/cli/bad:" "read error (it is a directory)" "expected a readable JSON file"
+  -- sim ${CMAKE_SOURCE_DIR}/tests/cli/bad ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/directory_as_file)
+set_tests_properties(cli_scenario_relative_paths cli_directory_as_file PROPERTIES LABELS "cli")
