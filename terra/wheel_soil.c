@@ -9,6 +9,7 @@
 #define TURN_DISTANCE_CELLS 1.0
 #define V_EPS 5e-3   /* [m/s] slip and slip angle are regularised below this speed */
 #define V_DIG 1e-2   /* [m/s] slip-sinkage fades out below this travel speed */
+#define V_STICK 5e-3 /* [m/s] below this the shear follows the shear displacement */
 #define V_ROLL 1e-2  /* [m/s] the stress distribution of a rolling wheel fades to that of a
                         wheel at rest below this forward speed (of the centre or the rim) */
 #define BERM_CELLS 4 /* the berm spreads over this many cells ahead of the entry */
@@ -138,6 +139,18 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
      * going down a slope is not taken for the ground falling away */
     double nz = n[2] > 0.2 ? n[2] : 0.2, dz = -(n[0] * dc[0] + n[1] * dc[1]) / nz;
     for (int k = 0; k < ns; k++) st->surf[k] += dz;
+  }
+  /* the shear displacement under the patch: the rim's slip velocity along the heading f and
+   * the lateral velocity along the axle, over the last step; refreshed as the wheel rolls */
+  {
+    double vfw = dot3(in->v, f), va = dot3(in->v, a);
+    double uf = r * in->omega - vfw;
+    double Lc = r * fmax(st->theta1[0], 0.1) + hf->cell_m;
+    double keep = fmax(0.0, 1.0 - travel / Lc);
+    if (in->dt_s > 0) {
+      st->shear_j[0] = st->shear_j[0] * keep + uf * in->dt_s;
+      st->shear_j[1] = st->shear_j[1] * keep + va * in->dt_s;
+    }
   }
   memcpy(st->last_c, in->c, sizeof st->last_c);
   st->has_last = 1;
@@ -316,6 +329,37 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
    * shear the rim force does not carry */
   double rest = fx - out->shear_N;
   for (int k = 0; k < 3; k++) out->f_centre[k] = rest * d[k];
+
+  /* near rest the slip (a ratio of speeds) means nothing, and holding a load through it would
+   * need a slip velocity: the wheel would creep. There the shear follows the soil's shear
+   * displacement under the patch instead, tau = tau_max (1 - exp(-j / K)) with j accumulated
+   * from the rim's slip velocity (and refreshed as the wheel rolls a contact length on); the
+   * two blend below V_STICK. Both directions, longitudinal and lateral. */
+  double V = fmax(fabs(rw), fabs(vx)), wgt = fmin(1.0, V / V_STICK), h = in->dt_s;
+  if (wgt < 1 && h > 0) {
+    double cap_s = cap > 0 ? cap : 0;
+    double Jd = dir * st->shear_j[0], Ja = st->shear_j[1]; /* along d, along the axle a */
+    double Ky = soils->e[0].soil.Ky_m > 0 ? soils->e[0].soil.Ky_m : soils->e[0].soil.K_m;
+    double K = soils->e[0].soil.K_m > 0 ? soils->e[0].soil.K_m : 0.01;
+    if (!(Ky > 0)) Ky = K;
+    double ex = exp(-fabs(Jd) / K), ey = exp(-fabs(Ja) / Ky);
+    double Fd = (Jd >= 0 ? 1 : -1) * cap_s * (1 - ex), cd = cap_s * ex / K * h;
+    /* lateral along ap = dir * a: the soil resists the displacement */
+    double Fa = -dir * (Ja >= 0 ? 1 : -1) * cap_s * (1 - ey), ca = cap_s * ey / Ky * h;
+    /* linearised in this step's slip velocity u (along d) and lateral speed (along ap) */
+    double sN = wgt * (out->shear_N - out->shear_c * out->shear_u0) + (1 - wgt) * Fd;
+    double sc = wgt * out->shear_c + (1 - wgt) * cd;
+    double lN = wgt * (out->lat_N + out->lat_c * out->lat_v0) + (1 - wgt) * Fa;
+    double lc = wgt * out->lat_c + (1 - wgt) * ca;
+    out->shear_N = sN;
+    out->shear_c = fmax(sc, 1.0);
+    out->shear_u0 = 0;
+    out->shear_cap_N = fmax(cap_s, fabs(sN));
+    out->lat_N = lN;
+    out->lat_c = fmax(lc, 1.0);
+    out->lat_v0 = 0;
+    out->lat_cap_N = fmax(cap_s, fabs(lN));
+  }
 }
 
 /* adds a volume of soil at the node nearest (x, y), or counts it lost off the grid */

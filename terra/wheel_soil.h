@@ -46,6 +46,8 @@ typedef struct TerraWheelIn {
 typedef struct TerraWheelState {
   int dir;                              /* travel sense along the heading: +1 / -1 */
   double back_m;                        /* distance moved against dir since the last turn */
+  double shear_j[2];                    /* shear displacement under the patch, along the
+                                           heading and along the axle [m] */
   double dig_slip;                      /* slip the slip-sinkage law sees: it follows the slip
                                            as the rim travels about one contact length */
   int has_last;

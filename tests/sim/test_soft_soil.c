@@ -6,6 +6,8 @@
  *   volume     deformation conserves the soil volume (2 % of what it moved)
  *   slope      on slope_soft the slip rises with the angle; beyond its limit the rover digs in
  *              and ends stuck
+ *   park       parked across a 15 deg soft side slope the rover stays put: the lateral shear
+ *              near rest follows the shear displacement, not a slip angle
  * Usage: test_soft_soil CASE */
 #include <math.h>
 #include <stdio.h>
@@ -222,6 +224,32 @@ static void slope(void) {
   ENSURE(sink[3] > 1.5 * sink[2]);
 }
 
+/* ---- parked across a soft side slope ------------------------------------------------------ */
+static void park(void) {
+  SimOverride o = {"slope_deg", 15};
+  SimScenario *sc = tu_scenario("slope_soft", &o, 1);
+  sc->start_yaw_rad = M_PI / 2; /* across the slope, which rises along +x */
+  sc->speed_m_s = 0;
+  sc->duration_s = 22;
+  SimSoilSet *ss;
+  SimRover *rv;
+  SimRun *run = soft_run(sc, &ss, &rv);
+  double x0 = 0;
+  while (sim_run_step(run) == SIM_RUNNING)
+    if (fabs(run->t - 2.0) < 0.5 * sc->dt_s) x0 = dBodyGetPosition(run->body[0])[0];
+  double x1 = dBodyGetPosition(run->body[0])[0];
+  double Mg_sin = rv->mass_kg * run->gmag * sin(15 * M_PI / 180);
+  printf("parked across 15 deg of LETE sand: drifted %.2f mm downhill in 20 s (M g sin = %.0f N "
+         "held sideways by the soil)\n", 1e3 * (x0 - x1), Mg_sin);
+  /* 5 mm: a regularised slip angle at rest let it creep 8.7 mm/s, 170 mm over this time */
+  ENSURE(fabs(x1 - x0) < 0.005);
+  ENSURE(sim_run_metrics(run)->outcome == SIM_COMPLETED);
+  sim_run_free(run);
+  sim_soils_free(ss);
+  sim_rover_free(rv);
+  sim_scenario_free(sc);
+}
+
 int main(int argc, char **argv) {
   const char *c = argc > 1 ? argv[1] : "";
   if (strcmp(c, "wheelbed") == 0) wheelbed();
@@ -229,8 +257,9 @@ int main(int argc, char **argv) {
   else if (strcmp(c, "multipass") == 0) multipass();
   else if (strcmp(c, "volume") == 0) volume();
   else if (strcmp(c, "slope") == 0) slope();
+  else if (strcmp(c, "park") == 0) park();
   else {
-    fprintf(stderr, "usage: test_soft_soil wheelbed|rest|multipass|volume|slope\n");
+    fprintf(stderr, "usage: test_soft_soil wheelbed|rest|multipass|volume|slope|park\n");
     return 2;
   }
   return ENSURE_DONE();
