@@ -10,6 +10,7 @@
 #define V_EPS 5e-3   /* [m/s] slip and slip angle are regularised below this speed */
 #define V_DIG 1e-2   /* [m/s] slip-sinkage fades out below this travel speed */
 #define V_STICK 5e-3 /* [m/s] below this the shear follows the shear displacement */
+#define STICK_TAU 0.2 /* [s] */
 #define V_ROLL 1e-2  /* [m/s] the stress distribution of a rolling wheel fades to that of a
                         wheel at rest below this forward speed (of the centre or the rim) */
 #define BERM_CELLS 4 /* the berm spreads over this many cells ahead of the entry */
@@ -335,7 +336,11 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
    * displacement under the patch instead, tau = tau_max (1 - exp(-j / K)) with j accumulated
    * from the rim's slip velocity (and refreshed as the wheel rolls a contact length on); the
    * two blend below V_STICK. Both directions, longitudinal and lateral. */
-  double V = fmax(fabs(rw), fabs(vx)), wgt = fmin(1.0, V / V_STICK), h = in->dt_s;
+  /* the blend follows the wheel's speed low-passed over STICK_TAU, so that a dither of the
+   * speed loop at rest does not toggle it */
+  double V = fmax(fabs(rw), fabs(vx)), h = in->dt_s;
+  if (h > 0) st->v_slow += (V - st->v_slow) * fmin(1.0, h / STICK_TAU);
+  double wgt = fmin(1.0, st->v_slow / V_STICK);
   if (wgt < 1 && h > 0) {
     double cap_s = cap > 0 ? cap : 0;
     double Jd = dir * st->shear_j[0], Ja = st->shear_j[1]; /* along d, along the axle a */

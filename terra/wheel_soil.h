@@ -48,6 +48,7 @@ typedef struct TerraWheelState {
   double back_m;                        /* distance moved against dir since the last turn */
   double shear_j[2];                    /* shear displacement under the patch, along the
                                            heading and along the axle [m] */
+  double v_slow;                        /* the wheel's speed, low-passed [m/s] */
   double dig_slip;                      /* slip the slip-sinkage law sees: it follows the slip
                                            as the rim travels about one contact length */
   int has_last;

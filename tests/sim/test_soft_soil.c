@@ -224,11 +224,11 @@ static void slope(void) {
   ENSURE(sink[3] > 1.5 * sink[2]);
 }
 
-/* ---- parked across a soft side slope ------------------------------------------------------ */
-static void park(void) {
+/* ---- parked on a soft slope: across it, then facing down it ------------------------------- */
+static void park_one(double yaw_rad, const char *how) {
   SimOverride o = {"slope_deg", 15};
   SimScenario *sc = tu_scenario("slope_soft", &o, 1);
-  sc->start_yaw_rad = M_PI / 2; /* across the slope, which rises along +x */
+  sc->start_yaw_rad = yaw_rad; /* the slope rises along +x */
   sc->speed_m_s = 0;
   sc->duration_s = 22;
   SimSoilSet *ss;
@@ -239,15 +239,21 @@ static void park(void) {
     if (fabs(run->t - 2.0) < 0.5 * sc->dt_s) x0 = dBodyGetPosition(run->body[0])[0];
   double x1 = dBodyGetPosition(run->body[0])[0];
   double Mg_sin = rv->mass_kg * run->gmag * sin(15 * M_PI / 180);
-  printf("parked across 15 deg of LETE sand: drifted %.2f mm downhill in 20 s (M g sin = %.0f N "
-         "held sideways by the soil)\n", 1e3 * (x0 - x1), Mg_sin);
-  /* 5 mm: a regularised slip angle at rest let it creep 8.7 mm/s, 170 mm over this time */
+  printf("parked %s 15 deg of LETE sand: moved %+.2f mm along x (uphill +) in 20 s (M g sin = %.0f N "
+         "held by the soil)\n", how, 1e3 * (x1 - x0), Mg_sin);
+  /* 5 mm: a regularised slip at rest let it creep 8.7 mm/s across and 1.35 mm/s down the
+   * slope, 170 mm and 27 mm over this time */
   ENSURE(fabs(x1 - x0) < 0.005);
   ENSURE(sim_run_metrics(run)->outcome == SIM_COMPLETED);
   sim_run_free(run);
   sim_soils_free(ss);
   sim_rover_free(rv);
   sim_scenario_free(sc);
+}
+
+static void park(void) {
+  park_one(M_PI / 2, "across");
+  park_one(0, "facing up");
 }
 
 int main(int argc, char **argv) {
