@@ -21,6 +21,8 @@ void usage_sim(FILE *f) {
         "                     rigid-ground scenario soft\n"
         "  --model M          soil-contact model for the soft soils (see roverlab plugins)\n"
         "  --variant K        instance K of the scenario's variations (roverlab scenarios F)\n"
+        "  --terrain          also write the deformed terrain: DIR/terrain.png (shaded relief),\n"
+        "                     DIR/terrain_height.png + .json (a heightmap scenarios can import)\n"
         "  --set name=value   override a design parameter of the rover, a parameter of the\n"
         "                     scenario (e.g. step_height, slope_deg), of the soil (kphi, n,\n"
         "                     phi_deg...) or of its model (rebound...); repeatable\n"
@@ -37,7 +39,7 @@ void usage_sim(FILE *f) {
 int cmd_sim(int argc, char **argv) {
   const char *scenario = NULL, *rover = NULL, *out = NULL, *assets_flag = NULL;
   const char *soil = NULL, *model = NULL;
-  int variant = 0;
+  int variant = 0, terrain = 0;
   double duration = 0, speed = -1, dt = 0, hz = 0;
   int quiet = 0;
   SimOverride sets[MAX_SETS];
@@ -94,6 +96,8 @@ int cmd_sim(int argc, char **argv) {
       if (cli_flag_number(a, argv[++i], &hz)) return EXIT_BAD_INPUT;
     } else if (strcmp(a, "--quiet") == 0) {
       quiet = 1;
+    } else if (strcmp(a, "--terrain") == 0) {
+      terrain = 1;
     } else if (a[0] == '-') {
       fprintf(stderr, "roverlab sim: unknown option \"%s\" (see roverlab sim --help)\n", a);
       return EXIT_BAD_INPUT;
@@ -227,6 +231,10 @@ int cmd_sim(int argc, char **argv) {
       rc = 1;
     }
     if (m->outcome == SIM_UNSTABLE) rc = 1;
+    if (terrain && sim_run_write_terrain(run, outdir, err, sizeof err)) {
+      fprintf(stderr, "roverlab sim: --terrain: %s\n", err);
+      rc = 1;
+    }
     if (!quiet) {
       char vtext[512] = "";
       if (sc->variant) {
@@ -245,6 +253,7 @@ int cmd_sim(int argc, char **argv) {
                m->drawbar_load_N[k], m->drawbar_slip[k], m->drawbar_traction_N[k], m->drawbar_speed_m_s[k]);
       printf("  %.0fx real time (%ld steps of %.4g s)\n", m->real_time_factor, m->steps, sc->dt_s);
       printf("  outputs: %s\n           %s\n", tpath, mpath);
+      if (terrain && rc == 0) printf("           %s/terrain.png, terrain_height.png, terrain_height.json\n", outdir);
     }
     sim_run_free(run);
   }

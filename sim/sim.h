@@ -231,6 +231,11 @@ const SimMetrics *sim_run_metrics(const SimRun *run);
 double sim_run_time(const SimRun *run);
 void sim_run_free(SimRun *run);
 
+/* the run's terrain grid as DIR/terrain.png (shaded relief with soils, ruts, deposits),
+ * DIR/terrain_height.png (16-bit heightmap) and DIR/terrain_height.json (the scenario
+ * "relief" object that imports it back). returns 0, -1 with err (no grid, or I/O). */
+int sim_run_write_terrain(const SimRun *run, const char *dir, char *err, size_t err_size);
+
 /* metrics.json: the metrics plus the rover's parts. returns 0, -1 on I/O error. */
 int sim_metrics_write_json(const SimMetrics *m, const SimRover *r, const SimScenario *s,
                            const char *path);

@@ -245,3 +245,7 @@ add_test(NAME cli_directory_as_file COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "tests/cli/bad:" "read error (it is a directory)" "expected a readable JSON file"
   -- sim ${CMAKE_SOURCE_DIR}/tests/cli/bad ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/directory_as_file)
 set_tests_properties(cli_scenario_relative_paths cli_directory_as_file PROPERTIES LABELS "cli")
+# --terrain writes the pictures and the heightmap's import object
+add_test(NAME cli_sim_terrain_pictures COMMAND bash -c
+  "$<TARGET_FILE:roverlab> sim flat_soft --duration 4 --terrain --quiet --assets ${CMAKE_SOURCE_DIR}/assets --out ${ROVERLAB_CLI_OUT}/terrain && test -s ${ROVERLAB_CLI_OUT}/terrain/terrain.png && test -s ${ROVERLAB_CLI_OUT}/terrain/terrain_height.png && grep -q '\"type\":[[:space:]]*\"dem\"' ${ROVERLAB_CLI_OUT}/terrain/terrain_height.json")
+set_tests_properties(cli_sim_terrain_pictures PROPERTIES LABELS "cli")

@@ -47,3 +47,8 @@ add_test(NAME terra_gaussian_seed COMMAND test_relief seed)
 add_test(NAME terra_dem_import COMMAND test_relief dem)
 set_tests_properties(terra_gaussian_statistics terra_gaussian_seed terra_dem_import
   PROPERTIES LABELS terra)
+
+# the grid as PNG: a heightmap that the elevation-model importer reads back
+roverlab_test(test_terrain_png terra/test_terrain_png.c)
+add_test(NAME terra_terrain_png_round_trip COMMAND test_terrain_png)
+set_tests_properties(terra_terrain_png_round_trip PROPERTIES LABELS "terra")
