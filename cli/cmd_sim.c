@@ -1,5 +1,6 @@
 /* cmd_sim.c - roverlab sim: one headless run of a scenario. */
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -68,7 +69,7 @@ int cmd_sim(int argc, char **argv) {
     else if (strcmp(a, "--variant") == 0) {
       double k;
       if (cli_flag_number(a, argv[++i], &k)) return EXIT_BAD_INPUT;
-      if (k != (int)k || k > 100000) {
+      if (!(k <= 1e9) || k != floor(k)) { /* the scenario's count bounds it after loading */
         fprintf(stderr, "roverlab sim: --variant \"%s\": expected a whole number from 1\n", argv[i]);
         return EXIT_BAD_INPUT;
       }
@@ -161,7 +162,26 @@ int cmd_sim(int argc, char **argv) {
   }
   /* soils and their models, then the rover gets the overrides nobody else took */
   SimSoilSet *soils = NULL;
-  if (soil) snprintf(sc->soil, sizeof sc->soil, "%s", soil);
+  if (soil) {
+    /* a path given on the command line is relative to the current folder */
+    char full[4096];
+    size_t sl = strlen(soil);
+    int is_path = strchr(soil, '/') || (sl > 5 && strcmp(soil + sl - 5, ".json") == 0);
+    const char *use = soil;
+    if (is_path && soil[0] != '/' && realpath(soil, full)) use = full;
+    if (strlen(use) >= sizeof sc->soil) {
+      fprintf(stderr, "roverlab sim: --soil \"%s\": path too long (at most %zu characters)\n", soil, sizeof sc->soil - 1);
+      sim_scenario_free(sc);
+      return EXIT_BAD_INPUT;
+    }
+    snprintf(sc->soil, sizeof sc->soil, "%s", use);
+    sc->soil_implicit = 0;
+  }
+  if (terrain && !sc->soil[0]) {
+    fprintf(stderr, "roverlab sim: --terrain: scenario %s has no terrain grid (rigid ground without relief): expected a scenario with soil or relief, or --soil\n", sc->name);
+    sim_scenario_free(sc);
+    return EXIT_BAD_INPUT;
+  }
   if (model) snprintf(sc->model, sizeof sc->model, "%s", model);
   if (sc->soil[0]) {
     char pbuf[4096];

@@ -496,6 +496,24 @@ static int initial_state(SimRun *run, char *err, size_t err_size) {
       dBodySetRotation(b, Rn);
     }
   }
+  if (sc->ninit_joint > 0) {
+    /* turned joints may have pushed a wheel into the ground: lift the rover by the deepest
+     * such penetration (of the geoms' boxes below the ground under their centres) */
+    double lift = 0;
+    for (int b = 0; b < rv->nbody; b++) {
+      if (!run->geom[b]) continue;
+      dReal box[6];
+      dGeomGetAABB(run->geom[b], box);
+      double x = 0.5 * (box[0] + box[1]), y = 0.5 * (box[2] + box[3]);
+      double g = run->hf ? terra_hf_height(run->hf, x, y) : terra_ground_height(&sc->ground, x, y);
+      if (g - box[4] > lift) lift = g - box[4];
+    }
+    if (lift > 0)
+      for (int si = 0; si < run->nsolid; si++) {
+        const dReal *p = dBodyGetPosition(run->solid[si]);
+        dBodySetPosition(run->solid[si], p[0], p[1], p[2] + lift + 0.002);
+      }
+  }
   if (sc->init_speed_m_s > 0) {
     double v = sc->init_speed_m_s;
     for (int si = 0; si < run->nsolid; si++)
@@ -975,6 +993,10 @@ static void contact_states(SimRun *run) {
   const SimRover *rv = run->rv;
   for (int w = 0; w < rv->nwheel; w++) {
     int bi = rv->wheel[w].body, rock = 0, rigid = 0, slipping = 0;
+    /* the wheel's tangential force against the sum of its contacts' friction limits; with
+     * the friction pyramid (each of two directions bounded by mu N) the limit along a
+     * direction lies between mu N and sqrt(2) mu N: slipping means at least the lower */
+    double ft_sum[3] = {0, 0, 0}, limit = 0;
     for (int c = 0; c < run->ncontact; c++) {
       if (run->contact_body[c] != bi) continue;
       const double *f = run->contact_fb[c].f1, *nrm = run->contact_normal[c];
@@ -982,10 +1004,10 @@ static void contact_states(SimRun *run) {
       if (!(fabs(fn) > 1e-6)) continue;
       if (run->contact_rock[c]) rock = 1;
       else rigid = 1;
-      double ft[3] = {f[0] - fn * nrm[0], f[1] - fn * nrm[1], f[2] - fn * nrm[2]};
-      double mu = run->contact_mu[c];
-      if (sqrt(dot3(ft, ft)) >= 0.98 * mu * fabs(fn)) slipping = 1;
+      for (int k = 0; k < 3; k++) ft_sum[k] += f[k] - fn * nrm[k];
+      limit += run->contact_mu[c] * fabs(fn);
     }
+    if (limit > 0 && sqrt(dot3(ft_sum, ft_sum)) >= 0.98 * limit) slipping = 1;
     int st = SIM_CONTACT_NONE;
     if (rock) st = SIM_CONTACT_ROCK;
     else if (rigid) st = slipping ? SIM_CONTACT_SLIPPING : SIM_CONTACT_ROLLING;

@@ -217,9 +217,12 @@ static int read_variations(SimJsonCtx *c, const SimParams *p, const cJSON *v, Si
     sim_json_path_key(path, sizeof path, "$.variations", ax->string);
     if (na >= SIM_MAX_VARIANT_AXES) return sim_json_fail(c, path, "more than %d variations: expected fewer", SIM_MAX_VARIANT_AXES);
     int is_text = strcmp(ax->string, "soil") == 0 || strcmp(ax->string, "gravity") == 0;
-    double dummy;
-    if (!is_text && sim_params_get(p, ax->string, &dummy) != 0)
-      return sim_json_fail(c, path, "unknown name \"%s\": expected soil, gravity or a parameter of $.parameters", ax->string);
+    int settable = 0;
+    for (int i = 0; i < sim_params_count(p); i++)
+      if (sim_params_is_settable(p, i) && strcmp(sim_params_name(p, i), ax->string) == 0)
+        settable = 1;
+    if (!is_text && !settable)
+      return sim_json_fail(c, path, "unknown name \"%s\": expected soil, gravity or a parameter of $.parameters (not a derived name)", ax->string);
     if (!cJSON_IsArray(ax) || cJSON_GetArraySize(ax) < 1 || cJSON_GetArraySize(ax) > SIM_MAX_VARIANT_VALUES)
       return sim_json_fail(c, path, "expected an array of 1 to %d values", SIM_MAX_VARIANT_VALUES);
     snprintf(s->var_axis[na].name, sizeof s->var_axis[na].name, "%s", ax->string);

@@ -82,7 +82,7 @@ typedef struct SimScenario {
                              0: welded (their bodies merged) while their target is fixed */
   /* soft ground: a deformable heightfield over the ground, of soil `soil` with patches of
    * others; soil[0] == 0 means rigid ground everywhere (Coulomb friction mu) */
-  char soil[64];          /* soil name (assets/soils) or file */
+  char soil[512];         /* soil name (assets/soils) or file */
   char model[64];         /* soil model overriding the soils' own, "" = theirs */
   int npatch;
   struct {

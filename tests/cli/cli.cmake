@@ -249,3 +249,12 @@ set_tests_properties(cli_scenario_relative_paths cli_directory_as_file PROPERTIE
 add_test(NAME cli_sim_terrain_pictures COMMAND bash -c
   "$<TARGET_FILE:roverlab> sim flat_soft --duration 4 --terrain --quiet --assets ${CMAKE_SOURCE_DIR}/assets --out ${ROVERLAB_CLI_OUT}/terrain && test -s ${ROVERLAB_CLI_OUT}/terrain/terrain.png && test -s ${ROVERLAB_CLI_OUT}/terrain/terrain_height.png && grep -q '\"type\":[[:space:]]*\"dem\"' ${ROVERLAB_CLI_OUT}/terrain/terrain_height.json")
 set_tests_properties(cli_sim_terrain_pictures PROPERTIES LABELS "cli")
+# a variation on a derived name would do nothing: refused
+add_test(NAME cli_variation_derived_name COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "scenario_derived_variation.json: $.variations.speed:" "unknown name \"speed\"" "not a derived name"
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_derived_variation.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/derived_variation)
+# --terrain on rigid ground without a grid is bad input, refused before the run
+add_test(NAME cli_terrain_without_grid COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "--terrain:" "no terrain grid" "expected a scenario with soil or relief"
+  -- sim plane_stones --terrain ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/terrain_without_grid)
+set_tests_properties(cli_variation_derived_name cli_terrain_without_grid PROPERTIES LABELS "cli;scenario")
