@@ -51,7 +51,7 @@ static void check(const char *family, const char *scenario, double skip_s) {
          during, t0, run->t, run->drive_started ? ", driving" : "");
   ENSURE(during == 0);
   ENSURE(sim_run_metrics(run)->outcome == SIM_RUNNING);
-  if (soils) { /* the steps counted went through the soil contact */
+  if (soils && !sc->soil_implicit) { /* the steps counted went through the soil contact */
     int in_soil = 0;
     for (int w = 0; w < sim_rover_wheel_count(rv); w++) in_soil += run->wout[w].soil_slices > 0;
     ENSURE(run->drive_started);
@@ -74,5 +74,11 @@ int main(void) {
   double driving_s = sc->settle_s + sc->ramp_s + 0.5;
   sim_scenario_free(sc);
   check("exomars", "flat_soft", driving_s);
+  /* relief, stones (the broad phase of their space), mixed soils, a rigid downhill grid:
+   * 1000 steps after the drive has started */
+  check("exomars", "gaussian_stones", driving_s);
+  check("exomars", "plane_stones", driving_s);
+  check("exomars", "mixed_soil", driving_s);
+  check("exomars", "step_down", driving_s);
   return ENSURE_DONE();
 }
