@@ -57,6 +57,15 @@ int main(void) {
   ENSURE(s1 == s2 && memcmp(sa, sb, s1) == 0);
   free(sa);
   free(sb);
+  /* relief and stones (generated from their seeds, met through the stones' broad phase):
+   * gaussian_stones, 12 s, twice */
+  sa = telemetry_for("exomars", "gaussian_stones", 12, &s1);
+  sb = telemetry_for("exomars", "gaussian_stones", 12, &s2);
+  printf("gaussian_stones telemetry: %zu, %zu bytes\n", s1, s2);
+  ENSURE(s1 > 1000);
+  ENSURE(s1 == s2 && memcmp(sa, sb, s1) == 0);
+  free(sa);
+  free(sb);
   free(a);
   free(b);
   free(c);
