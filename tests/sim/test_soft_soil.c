@@ -184,9 +184,14 @@ static void slope(void) {
     slip[i] = m->mean_slip;
     sink[i] = m->max_sinkage_m;
     out[i] = m->outcome;
-    printf("slope %4.1f deg: %s (%s), mean slip %.3f, max sinkage %.2f mm, distance %.3f m\n",
-           angles[i], sim_outcome_name(m->outcome), m->reason, slip[i], 1e3 * sink[i],
-           m->distance_m);
+    double Mg_sin = rv->mass_kg * run->gmag * sin(angles[i] * M_PI / 180);
+    printf("slope %4.1f deg: %s (%s), mean slip %.3f, max sinkage %.2f mm, distance %.3f m, "
+           "traction %.1f N (M g sin = %.1f N)\n", angles[i], sim_outcome_name(m->outcome),
+           m->reason, slip[i], 1e3 * sink[i], m->distance_m, m->traction_N, Mg_sin);
+    /* climbing at a steady speed the soil's net traction along the slope carries the weight's
+     * component (stresses in the local terrain frame): within 5 % (the ramp and settling are
+     * in the mean) on the slopes it climbs */
+    if (angles[i] > 0 && angles[i] <= 10) ENSURE_NEAR(m->traction_N / Mg_sin, 1.0, 0.05);
     sim_run_free(run);
     sim_soils_free(ss);
     sim_rover_free(rv);
@@ -220,8 +225,10 @@ static void slope(void) {
   }
   ENSURE(slip[0] < slip[1] && slip[1] < slip[2]);
   ENSURE(out[3] == SIM_STUCK);
-  /* digging in: the stuck rover sinks well past what it sank climbing within its limit */
-  ENSURE(sink[3] > 1.5 * sink[2]);
+  /* digging in: the stuck rover, spinning its wheels, sinks more than twice as deep as on
+   * the flat (slip-sinkage) */
+  ENSURE(sink[3] > 2 * sink[0]);
+  ENSURE(slip[3] > slip[1]);
 }
 
 /* ---- parked on a soft slope: across it, then facing down it ------------------------------- */
