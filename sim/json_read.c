@@ -108,12 +108,20 @@ const char *sim_json_path_index(char *buf, size_t size, const char *path, int i)
   return buf;
 }
 
+void sim_json_printable(const char *s, char *buf, size_t size) {
+  size_t k = 0;
+  for (; s && *s && k + 1 < size; s++) buf[k++] = (*s >= 32 && *s < 127) ? *s : '?';
+  buf[k] = 0;
+}
+
 /* short text of a JSON value for messages */
 void sim_json_describe(const cJSON *v, char *buf, size_t size) {
+  char text[64];
   if (!v) {
     snprintf(buf, size, "(missing)");
   } else if (cJSON_IsString(v)) {
-    snprintf(buf, size, "\"%.60s\"", v->valuestring);
+    sim_json_printable(v->valuestring, text, sizeof text);
+    snprintf(buf, size, "\"%s\"", text);
   } else if (cJSON_IsNumber(v)) {
     snprintf(buf, size, "%.17g", v->valuedouble);
   } else if (cJSON_IsBool(v)) {
@@ -139,10 +147,7 @@ int sim_json_check_keys(SimJsonCtx *c, const cJSON *obj, const char *path,
     if (!ok) {
       /* a key may hold any character: keep the message on one printable line */
       char key[96];
-      size_t n = 0;
-      for (const char *q = it->string ? it->string : "?"; *q && n < sizeof key - 1; q++)
-        key[n++] = (*q >= 32 && *q < 127) ? *q : '?';
-      key[n] = 0;
+      sim_json_printable(it->string ? it->string : "?", key, sizeof key);
       char list[512] = {0};
       size_t k = 0;
       for (const char *const *a = allowed; *a && k < sizeof list - 80; a++)

@@ -53,6 +53,8 @@ int sim_json_string(SimJsonCtx *c, const cJSON *obj, const char *key, const char
 int sim_json_bool(SimJsonCtx *c, const cJSON *obj, const char *key, const char *path,
                   int required, int dflt, int *out);
 
+/* s as at most size - 1 printable characters (others become '?'), for one-line messages */
+void sim_json_printable(const char *s, char *buf, size_t size);
 /* a short description of a JSON value for messages: 12.5, "text", true, an object, ... */
 void sim_json_describe(const cJSON *v, char *buf, size_t size);
 

@@ -112,34 +112,6 @@ static double *field(TerraSoil *t, const SoilParam *d) {
   return (double *)(void *)((char *)t + d->offset);
 }
 
-/* a string of at most size - 1 printable characters for messages */
-static void printable(const char *s, char *buf, size_t size) {
-  size_t k = 0;
-  for (; *s && k + 1 < size; s++) buf[k++] = (*s >= 32 && *s < 127) ? *s : '?';
-  buf[k] = 0;
-}
-
-/* short text of a JSON value for messages */
-static void describe(const cJSON *v, char *buf, size_t size) {
-  char s[64];
-  if (!v) {
-    snprintf(buf, size, "(missing)");
-  } else if (cJSON_IsString(v)) {
-    printable(v->valuestring, s, sizeof s);
-    snprintf(buf, size, "\"%s\"", s);
-  } else if (cJSON_IsNumber(v)) {
-    snprintf(buf, size, "%.17g", v->valuedouble);
-  } else if (cJSON_IsBool(v)) {
-    snprintf(buf, size, "%s", cJSON_IsTrue(v) ? "true" : "false");
-  } else if (cJSON_IsNull(v)) {
-    snprintf(buf, size, "null");
-  } else if (cJSON_IsArray(v)) {
-    snprintf(buf, size, "an array");
-  } else {
-    snprintf(buf, size, "an object");
-  }
-}
-
 /* "kc >= 0 [N/m^(n+1)]; a negative modulus is not physical" */
 static void expect_text(const SoilParam *d, char *buf, size_t size) {
   int k;
@@ -186,7 +158,7 @@ static int get_string(SimJsonCtx *c, const cJSON *obj, const char *key, const ch
   if (!v) return 0;
   if (!cJSON_IsString(v)) {
     char p[256], d[96];
-    describe(v, d, sizeof d);
+    sim_json_describe(v, d, sizeof d);
     return sim_json_fail(c, sim_json_path_key(p, sizeof p, path, key), "value %s: expected %s",
                          d, expect);
   }
@@ -219,7 +191,7 @@ static int read_param(SimJsonCtx *c, const cJSON *pars, const SoilParam *d, int 
   if (get_string(c, o, "unit", path, "a unit string", &unit)) return -1;
   if (unit && strcmp(unit, d->unit) != 0) {
     char u[64];
-    printable(unit, u, sizeof u);
+    sim_json_printable(unit, u, sizeof u);
     return sim_json_fail(c, sim_json_path_key(p, sizeof p, path, "unit"),
                          "value \"%s\": expected \"%s\" (this file's values of %s are in %s; "
                          "convert the value or leave out the unit)",
@@ -267,7 +239,7 @@ static int load_soil(SimJsonCtx *c, const cJSON *root, SimSoil *s) {
     if (!(*q >= 32 && *q < 127)) printable_name = 0;
   if (!printable_name) {
     char d[80];
-    printable(s->name, d, sizeof d);
+    sim_json_printable(s->name, d, sizeof d);
     return sim_json_fail(c, "$.name", "value \"%s\": expected a non-empty printable name", d);
   }
   const char *desc;
@@ -282,7 +254,7 @@ static int load_soil(SimJsonCtx *c, const cJSON *root, SimSoil *s) {
     return sim_json_fail(c, "$.model", "missing required field: expected the name of a soil "
                                        "model, e.g. \"bekker_wong\" or \"rigid\"");
   } else {
-    describe(mv, d, sizeof d);
+    sim_json_describe(mv, d, sizeof d);
     return sim_json_fail(c, "$.model",
                          "value %s: expected a soil-model name of 1 to %zu letters, digits "
                          "and _, e.g. \"bekker_wong\" or \"rigid\"",
@@ -296,7 +268,7 @@ static int load_soil(SimJsonCtx *c, const cJSON *root, SimSoil *s) {
     for (int i = 0; k_slip_names[i]; i++)
       if (cJSON_IsString(sv) && strcmp(sv->valuestring, k_slip_names[i]) == 0) slip = i;
     if (slip < 0) {
-      describe(sv, d, sizeof d);
+      sim_json_describe(sv, d, sizeof d);
       return sim_json_fail(c, "$.slip_sinkage",
                            "value %s: expected one of \"none\", \"lyasko\", \"ding\"", d);
     }
