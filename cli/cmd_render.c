@@ -27,6 +27,7 @@ void usage_render(FILE *f) {
         "  --duration s       simulated time [s]\n"
         "  --speed m/s        commanded speed [m/s]\n"
         "  --dt s             time step [s]\n"
+        "  --solver S         direct (default) or iterative, as for roverlab sim\n"
         "  --out DIR          output folder (required); earlier frames in it are removed\n"
         "  --size WxH         frame size in pixels (default 1280x720; 16 to 4096 a side)\n"
         "  --fps N            frames per simulated second (default 30; 1 to 240)\n"
@@ -110,7 +111,7 @@ int cmd_render(int argc, char **argv) {
     static const char *const takes[] = {"--rover", "--soil", "--model", "--variant", "--set",
                                         "--duration", "--speed", "--dt", "--out", "--size",
                                         "--fps", "--camera", "--compare", "--compare-set",
-                                        "--assets", NULL};
+                                        "--assets", "--solver", NULL};
     int needs = 0;
     for (int k = 0; takes[k]; k++) needs |= strcmp(f, takes[k]) == 0;
     if (strcmp(f, "--help") == 0 || strcmp(f, "-h") == 0) {
@@ -127,6 +128,7 @@ int cmd_render(int argc, char **argv) {
     else if (strcmp(f, "--model") == 0) a.model = val;
     else if (strcmp(f, "--out") == 0) out = val;
     else if (strcmp(f, "--assets") == 0) a.assets = val;
+    else if (strcmp(f, "--solver") == 0) a.solver = val;
     else if (strcmp(f, "--compare") == 0) compare = val;
     else if (strcmp(f, "--camera") == 0) camera = val;
     else if (strcmp(f, "--variant") == 0) {

@@ -30,6 +30,9 @@ void usage_sim(FILE *f) {
         "  --speed m/s        commanded speed [m/s], 0 to stand still; at most the motors'\n"
         "                     top speed (the same as --set speed=...)\n"
         "  --dt s             time step [s]\n"
+        "  --solver S         direct (the default: ODE's exact LCP solve of each step) or\n"
+        "                     iterative (QuickStep: cheaper on rigid ground, not converged\n"
+        "                     on climbs; the scenario key \"solver\" sets it too)\n"
         "  --telemetry-hz N   telemetry rows per simulated second\n"
         "  --max-wall s       wall-clock limit [s]: the run ends \"timeout\" (default: the\n"
         "                     scenario's max_wall_s, else 1800 s)\n"
@@ -47,7 +50,7 @@ void usage_sim(FILE *f) {
 
 int cmd_sim(int argc, char **argv) {
   const char *scenario = NULL, *rover = NULL, *out = NULL, *assets_flag = NULL;
-  const char *soil = NULL, *model = NULL;
+  const char *soil = NULL, *model = NULL, *solver = NULL;
   int variant = 0, terrain = 0;
   double duration = 0, speed = -1, dt = 0, hz = 0, max_wall = 0;
   int quiet = 0;
@@ -63,7 +66,7 @@ int cmd_sim(int argc, char **argv) {
                 strcmp(a, "--max-wall") == 0 ||
                 strcmp(a, "--telemetry-hz") == 0 || strcmp(a, "--assets") == 0 ||
                 strcmp(a, "--soil") == 0 || strcmp(a, "--model") == 0 ||
-                strcmp(a, "--variant") == 0;
+                strcmp(a, "--variant") == 0 || strcmp(a, "--solver") == 0;
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
       usage_sim(stdout);
       return 0;
@@ -85,6 +88,7 @@ int cmd_sim(int argc, char **argv) {
       variant = (int)k;
     }
     else if (strcmp(a, "--out") == 0) out = argv[++i];
+    else if (strcmp(a, "--solver") == 0) solver = argv[++i];
     else if (strcmp(a, "--assets") == 0) assets_flag = argv[++i];
     else if (strcmp(a, "--set") == 0) {
       if (nset == MAX_SETS) {
@@ -130,7 +134,7 @@ int cmd_sim(int argc, char **argv) {
   /* load and validate everything before anything runs */
   CliCaseArgs ca = {.cmd = "sim", .scenario = scenario, .rover = rover, .soil = soil,
                     .model = model, .assets = assets, .variant = variant, .duration = duration,
-                    .speed = speed, .dt = dt, .sets = sets, .nset = nset};
+                    .speed = speed, .dt = dt, .solver = solver, .sets = sets, .nset = nset};
   SimCase cs;
   if (cli_case_load(&ca, &cs)) return EXIT_BAD_INPUT;
   SimScenario *sc = cs.scenario;

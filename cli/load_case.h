@@ -14,6 +14,7 @@ typedef struct CliCaseArgs {
   const char *assets;
   int variant;
   double duration, speed, dt; /* 0 (speed < 0): the scenario's */
+  const char *solver;       /* NULL: the scenario's */
   const SimOverride *sets;
   int nset;
 } CliCaseArgs;

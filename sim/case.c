@@ -85,6 +85,15 @@ int sim_case_load(const SimCaseDef *d, SimCase *c, char *err, size_t err_size) {
   if (d->speed_m_s >= 0) sc->speed_m_s = d->speed_m_s;
   if (d->dt_s > 0) sc->dt_s = d->dt_s;
   if (d->goal_m > 0) sc->goal_m = d->goal_m;
+  if (d->solver) {
+    if (strcmp(d->solver, "direct") == 0) sc->solver_direct = 1;
+    else if (strcmp(d->solver, "iterative") == 0) sc->solver_direct = 0;
+    else {
+      snprintf(err, err_size, "%s \"%s\": expected direct or iterative",
+               label(d->solver_label, "--solver"), d->solver);
+      goto fail;
+    }
+  }
   if (sc->settle_s >= sc->duration_s) {
     snprintf(err, err_size, "%s %g: expected more than the scenario's settle_s (%g s)",
              label(d->duration_label, "--duration"), sc->duration_s, sc->settle_s);

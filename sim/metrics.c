@@ -93,6 +93,9 @@ int sim_metrics_write_json(const SimMetrics *m, const SimRover *r, const SimScen
   cJSON_AddNumberToObject(o, "soil_wall_s", m->soil_wall_s);
   cJSON_AddNumberToObject(o, "dt_s", m->dt_s);
   if (m->dt_s != s->dt_s) cJSON_AddNumberToObject(o, "scenario_dt_s", s->dt_s);
+  cJSON_AddStringToObject(o, "solver", s->solver_direct ? "direct" : "iterative");
+  if (!s->solver_direct) cJSON_AddNumberToObject(o, "solver_iterations", s->solver_iterations);
+  else cJSON_AddNumberToObject(o, "solver_fallbacks", (double)m->solver_fallbacks);
   cJSON *com = cJSON_AddArrayToObject(o, "com_m");
   for (int k = 0; k < 3; k++) cJSON_AddItemToArray(com, cJSON_CreateNumber(r->com[k]));
   cJSON *we = cJSON_AddArrayToObject(o, "wheel_energy_J");

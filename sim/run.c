@@ -157,7 +157,7 @@ static SimOutcome run_step(SimRun *run) {
   }
   sim_run_collide(run);
   double t_ode = sim_run_now_s();
-  dWorldQuickStep(run->world, h);
+  sim_run_world_step(run, h);
   run->ode_wall_s += sim_run_now_s() - t_ode;
   run->t += h;
   run->m.steps++;

@@ -154,6 +154,23 @@ static void rigid_wheel_contacts(SimRun *run, int b, int w) {
   }
 }
 
+/* 1 when a box is clear above every node of the grid under it (and one cell around): ODE's
+ * heightfield collider finds no contact there, at a fraction of its cost (it walks the cells
+ * under the box and builds their triangles). Heights are read as they are now. */
+#define CLEAR_MARGIN_M 0.01
+static int clear_of_grid(const TerraHeightfield *hf, const dReal aabb[6]) {
+  int i0 = (int)floor((aabb[0] - hf->x0) / hf->cell_m) - 1, i1 = (int)ceil((aabb[1] - hf->x0) / hf->cell_m) + 1;
+  int j0 = (int)floor((aabb[2] - hf->y0) / hf->cell_m) - 1, j1 = (int)ceil((aabb[3] - hf->y0) / hf->cell_m) + 1;
+  if (i0 < 0) i0 = 0;
+  if (j0 < 0) j0 = 0;
+  if (i1 > hf->nx - 1) i1 = hf->nx - 1;
+  if (j1 > hf->ny - 1) j1 = hf->ny - 1;
+  double top = -1e30;
+  for (int j = j0; j <= j1; j++)
+    for (int i = i0; i <= i1; i++) top = fmax(top, hf->h[(size_t)j * hf->nx + i]);
+  return aabb[4] > top + CLEAR_MARGIN_M; /* no nodes under the box: top stays -1e30 */
+}
+
 void sim_run_collide(SimRun *run) {
   const SimRover *rv = run->rv;
   dJointGroupEmpty(run->contact_group);
@@ -176,6 +193,7 @@ void sim_run_collide(SimRun *run) {
         dReal aabb[6];
         dGeomGetAABB(run->geom[b], aabb);
         if (aabb[4] > run->hf_top + 0.05) continue; /* margin: deposits pile up a little */
+        if (clear_of_grid(run->hf, aabb)) continue;
       }
       int n = dCollide(run->geom[b], run->ground[g], 8, cg, sizeof cg[0]);
       for (int k = 0; k < n; k++) {

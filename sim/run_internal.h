@@ -176,6 +176,8 @@ void sim_run_build_ground(SimRun *run);
 void sim_run_build_bodies(SimRun *run);
 void sim_run_build_joints(SimRun *run);
 int sim_run_initial_state(SimRun *run, char *err, size_t err_size);
+/* one step of the scenario's solver (direct or iterative) */
+void sim_run_world_step(SimRun *run, double h);
 void sim_run_warm_up(SimRun *run);
 void sim_run_hinge_axis(const SimRun *run, int ji, double ax[3]);
 

@@ -1,6 +1,7 @@
 /* run_stability.c - a run's stability after each step: the static tip-over margin and the
  * force-angle measure (stability.c) from the supporting contacts, the CoM and the d'Alembert
  * forces of the low-passed body accelerations. */
+#include <math.h>
 #include <string.h>
 
 #include "run_internal.h"
@@ -15,10 +16,15 @@ void sim_run_stability(SimRun *run) {
   const SimRover *rv = run->rv;
   double pts[SIM_STABILITY_MAX_POINTS][3];
   int n = 0;
+  /* a body that carries load stands on all its contacts: the solver may put the whole load of
+   * a wheel on one of the contact points across its width (the direct solver gives the others
+   * exactly zero), but the rim between them is on the ground all the same */
+  double load[SIM_MAX_BODIES];
+  memset(load, 0, sizeof load);
+  for (int c = 0; c < run->ncontact; c++)
+    load[run->contact_body[c]] += fabs(vec3_dot(run->contact_fb[c].f1, run->contact_normal[c]));
   for (int c = 0; c < run->ncontact && n < SIM_STABILITY_MAX_POINTS; c++) {
-    if (vec3_dot(run->contact_fb[c].f1, run->contact_normal[c]) == 0 &&
-        run->contact_fb[c].f1[0] == 0 && run->contact_fb[c].f1[1] == 0)
-      continue; /* a contact carrying nothing does not support */
+    if (!(load[run->contact_body[c]] > 0)) continue; /* a body carrying nothing does not support */
     memcpy(pts[n++], run->contact_pos[c], sizeof pts[0]);
   }
   /* wheels on soft soil stand on their contact patches */

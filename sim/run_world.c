@@ -2,6 +2,7 @@
  * solids (held joints welded) and joints, the initial state, and the warm-up step that sizes
  * ODE's arenas before the step loop. */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -298,6 +299,57 @@ void sim_run_set_gravity(SimRun *run, const double g[3]) {
   run->grav[2] = g[2];
 }
 
+/* ODE reports a failed direct LCP solve (d_ERR_LCP, "LCP internal error") through its
+ * process-wide message hook, which has no user data: the step under way on this thread notes
+ * it here. Other messages print as ODE's own handler does. */
+static _Thread_local int lcp_failed;
+static void ode_message(int num, const char *msg, va_list ap) {
+  if (num == d_ERR_LCP) {
+    lcp_failed = 1;
+    return;
+  }
+  fprintf(stderr, "ODE Message %d: ", num);
+  vfprintf(stderr, msg, ap);
+  fputc('\n', stderr);
+}
+
+/* one step of ODE's solver: the direct LCP solver, or QuickStep's iterations. A direct solve
+ * that fails (a degenerate set of contact rows, rare: once in step_down's drop) is taken again
+ * from the same state, forces included, by QuickStep; metrics count these steps. */
+void sim_run_world_step(SimRun *run, double h) {
+  if (!run->sc->solver_direct) {
+    dWorldQuickStep(run->world, h);
+    return;
+  }
+  dReal st[SIM_MAX_BODIES][19];
+  for (int i = 0; i < run->nsolid; i++) {
+    dBodyID b = run->solid[i];
+    memcpy(st[i], dBodyGetPosition(b), 3 * sizeof(dReal));
+    memcpy(st[i] + 3, dBodyGetQuaternion(b), 4 * sizeof(dReal));
+    memcpy(st[i] + 7, dBodyGetLinearVel(b), 3 * sizeof(dReal));
+    memcpy(st[i] + 10, dBodyGetAngularVel(b), 3 * sizeof(dReal));
+    memcpy(st[i] + 13, dBodyGetForce(b), 3 * sizeof(dReal));
+    memcpy(st[i] + 16, dBodyGetTorque(b), 3 * sizeof(dReal));
+  }
+  dMessageFunction *old = dGetMessageHandler();
+  dSetMessageHandler(ode_message);
+  lcp_failed = 0;
+  dWorldStep(run->world, h);
+  dSetMessageHandler(old);
+  if (!lcp_failed) return;
+  for (int i = 0; i < run->nsolid; i++) {
+    dBodyID b = run->solid[i];
+    dBodySetPosition(b, st[i][0], st[i][1], st[i][2]);
+    dBodySetQuaternion(b, st[i] + 3);
+    dBodySetLinearVel(b, st[i][7], st[i][8], st[i][9]);
+    dBodySetAngularVel(b, st[i][10], st[i][11], st[i][12]);
+    dBodySetForce(b, st[i][13], st[i][14], st[i][15]);
+    dBodySetTorque(b, st[i][16], st[i][17], st[i][18]);
+  }
+  dWorldQuickStep(run->world, h);
+  run->m.solver_fallbacks++;
+}
+
 /* ODE sizes its step arenas and threading job lists on the first step. Reserve generously and
  * take that first step here, on a saved state that is then put back, so that the step loop
  * never allocates; the random seed is reset after it. */
@@ -317,7 +369,7 @@ void sim_run_warm_up(SimRun *run) {
     memcpy(w[i], dBodyGetAngularVel(run->solid[i]), sizeof w[i]);
   }
   sim_run_collide(run);
-  dWorldQuickStep(run->world, run->dt);
+  sim_run_world_step(run, run->dt);
   /* the contact group's arenas too: as many contact joints as a step may ever create */
   dJointGroupEmpty(run->contact_group);
   dContact c;

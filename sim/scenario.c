@@ -38,7 +38,7 @@ int sim_override_parse(const char *text, SimOverride *o, char *err, size_t err_s
 static const char *const k_keys[] = {"name", "description", "rover", "parameters", "derived",
                                      "gravity", "ground", "start", "drive", "duration_s",
                                      "settle_s", "dt_s", "goal_m", "stuck", "tipped_deg",
-                                     "max_wall_s", "telemetry_hz", "solver_iterations", "held_joints",
+                                     "max_wall_s", "telemetry_hz", "solver", "solver_iterations", "held_joints",
                                      "soil", "model", "terrain", "drawbar", "stones", "variations",
                                      "initial", NULL};
 static const char *const k_initial_keys[] = {"speed_m_s", "joints_deg", NULL};
@@ -466,6 +466,11 @@ static int load_scenario(SimJsonCtx *c, const cJSON *root, const SimOverride *ov
     return sim_json_fail(c, "$.settle_s", "value %g: expected 0 with $.initial.speed_m_s (a rover that starts moving is not held to settle)", s->settle_s);
   if (iters > 1000 || iters != floor(iters)) return sim_json_fail(c, "$.solver_iterations", "value %g: expected a whole number from 1 to 1000", iters);
   s->solver_iterations = (int)iters;
+  char solver[16];
+  if (sim_json_string(c, root, "solver", "$", 0, "direct", solver, sizeof solver)) return -1;
+  if (strcmp(solver, "direct") == 0) s->solver_direct = 1;
+  else if (strcmp(solver, "iterative") == 0) s->solver_direct = 0;
+  else return sim_json_fail(c, "$.solver", "value \"%s\": expected direct or iterative", solver);
   char held[16];
   if (sim_json_string(c, root, "held_joints", "$", 0, "weld", held, sizeof held)) return -1;
   if (strcmp(held, "weld") == 0) s->servo_held_joints = 0;

@@ -133,7 +133,11 @@ typedef struct SimScenario {
   double stuck_fraction;
   double tipped_deg;      /* tipped: chassis up axis this far from vertical */
   double max_wall_s;      /* timeout: wall-clock limit [s] (SIM_DEFAULT_MAX_WALL_S) */
-  int solver_iterations;  /* ODE QuickStep iterations */
+  int solver_direct;      /* 1: ODE's direct LCP solver (dWorldStep), the default: the exact
+                             solution of each step's contact and joint problem; 0: QuickStep's
+                             iterations (solver "iterative", cheaper, not converged on rigid
+                             climbs: see README) */
+  int solver_iterations;  /* QuickStep iterations (solver "iterative") */
   int servo_held_joints;  /* 1: position-held joints are ODE hinges with servos;
                              0: welded (their bodies merged) while their target is fixed */
   /* soft ground: a deformable heightfield over the ground, of soil `soil` with patches of
@@ -269,6 +273,7 @@ typedef struct SimCaseDef {
   double duration_s, dt_s;    /* 0: the scenario's */
   double speed_m_s;           /* < 0: the scenario's */
   double goal_m;              /* distance that completes the run; 0: the scenario's */
+  const char *solver;         /* "direct" or "iterative"; NULL: the scenario's */
   const char *assets_dir;     /* where names are looked up */
   const char *const *plugin_dirs; /* NULL-terminated folders searched for soil models; NULL:
                                  $ROVERLAB_PLUGIN_PATH, then plugin_builtin */
@@ -278,6 +283,7 @@ typedef struct SimCaseDef {
   /* how messages name where each value came from; NULL: the roverlab sim flags ("--rover",
    * "--soil", "--duration", "--speed", "--dt", "--set") */
   const char *rover_label, *soil_label, *duration_label, *speed_label, *dt_label, *set_label;
+  const char *solver_label;   /* NULL: "--solver" */
 } SimCaseDef;
 
 typedef struct SimCase {
@@ -369,6 +375,7 @@ typedef struct SimMetrics {
   double drawbar_traction_N[SIM_MAX_DRAWBAR], drawbar_speed_m_s[SIM_MAX_DRAWBAR];
   double sim_time_s, wall_time_s, real_time_factor;
   double dt_s;               /* the time step the run took [s] */
+  long solver_fallbacks;     /* steps the direct solver failed and QuickStep took */
   double mean_speed_m_s;     /* distance / driving time */
   long steps;
   int nwheel;

@@ -102,13 +102,16 @@ int sim_support_hull(const double (*pts)[3], int n, const double down[3], int *h
   /* andrew's monotone chain: lower hull left to right, then upper hull right to left */
   int h[2 * SIM_STABILITY_MAX_POINTS + 1];
   int k = 0;
+  /* the chain pops on the exact turn test: with a tolerance here, points whose x agree to
+   * within rounding (the wheels of one axle on level ground) popped a corner of the hull; the
+   * clean-up below drops the near-collinear vertices the exact test keeps */
   for (int i = 0; i < m; i++) {
-    while (k >= 2 && not_left(q[h[k - 2]], q[h[k - 1]], q[order[i]])) k--;
+    while (k >= 2 && cross2(q[h[k - 2]], q[h[k - 1]], q[order[i]]) <= 0) k--;
     h[k++] = order[i];
   }
   int lower = k + 1;
   for (int i = m - 2; i >= 0; i--) {
-    while (k >= lower && not_left(q[h[k - 2]], q[h[k - 1]], q[order[i]])) k--;
+    while (k >= lower && cross2(q[h[k - 2]], q[h[k - 1]], q[order[i]]) <= 0) k--;
     h[k++] = order[i];
   }
   /* the last point repeats the first */

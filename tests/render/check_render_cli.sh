@@ -6,7 +6,7 @@
 # CASE frames:   a short run: exit 0, empty stderr, one PNG per frame (fps x duration + 1),
 #                each a 320x180 RGB PNG; the summary names the frames
 # CASE compare:  two designs side by side: exit 0, both named in the summary
-# CASE unstable: a step beyond the rover's bound blows the run up: exit 1, one stderr line
+# CASE unstable: a step beyond the rover's bound blows the iterative solver's run up: exit 1, one stderr line
 #                saying it went unstable and how many frames were kept, and those frames exist
 # CASE video:    --video: DIR/animation.mp4, an MP4 (ftyp box) of H.264 video; exits 77 (a
 #                skip for ctest) when ffmpeg is not on the PATH
@@ -45,7 +45,7 @@ case $case in
     [ "$(ls "$dir" | grep -c '^frame_')" = 12 ] || fail "expected 12 frames"
     ;;
   unstable)
-    "$exe" render flat_hard --assets "$assets" --dt 0.05 --unchecked-step --duration 5 --fps 10 \
+    "$exe" render flat_hard --assets "$assets" --solver iterative --dt 0.05 --unchecked-step --duration 5 --fps 10 \
       --size 160x120 --out "$dir" >"$dir.stdout" 2>"$dir.stderr"
     rc=$?
     [ $rc = 1 ] || fail "exit $rc, expected 1"

@@ -44,6 +44,7 @@ typedef struct Case {
 static Case make(const char *family, const char *scenario) {
   Case c = {tu_rover(family, NULL, 0), tu_scenario(scenario, NULL, 0)};
   c.sc->duration_s = 60; /* longer than the steps taken: no run ends on its own */
+  c.sc->solver_direct = 0; /* QuickStep, the solver that draws on the random state */
   return c;
 }
 

@@ -462,6 +462,38 @@ static void test_degenerate(void) {
   ENSURE(sim_force_angle((const double (*)[3])pts, 4, com, zero, NULL, NULL) == 0.0);
 }
 
+/* six wheels on level ground, two contacts across each wheel, as a run reads them: the x of
+ * one axle's contacts agree only to rounding (1e-12 m). A tolerance in the hull's turn test
+ * once dropped a front corner here (38.55 deg for 54.37) */
+static void test_axle_rounding(void) {
+  const double pts[12][3] = {
+      {0.65784775191477374,0.56000000039352138,-0.00052789952905388238},
+      {0.65784775191545808,0.68000000039352126,-0.00052789942358713593},
+      {0.65784775191545819,-0.68000000039352126,-0.00052789942358710817},
+      {0.65784775191477363,-0.56000000039352138,-0.00052789952905385462},
+      {0.0078477519503347658,0.5600000003973683,-0.00053469891830698613},
+      {0.0078477519510192183,0.68000000039736819,-0.00053469881283801923},
+      {0.00784775195101922,-0.68000000039736819,-0.00053469881283801923},
+      {0.0078477519503347675,-0.5600000003973683,-0.00053469891830698613},
+      {-0.64212928810443926,0.56000000000000005,-0.00061428358713674913},
+      {-0.64212928810443926,0.67999999999999994,-0.00061428358713674913},
+      {-0.64212928810443926,-0.67999999999999994,-0.00061428358713677689},
+      {-0.64212928810443926,-0.56000000000000005,-0.00061428358713677689}};
+  const double com[3] = {-0.030229773436051398, -2.2551405187698492e-17, 0.43793804134844388}, g[3] = {0, 0, -3.711};
+  int h[12];
+  int n = sim_support_hull(pts, 12, g, h);
+  ENSURE(n == 4);
+  /* the margin from the outer contacts: the nearer side edge, y = 0.68 m at a height of
+   * 0.4385 m (com z less the contacts' -0.0005 m), against the front and rear edges */
+  double side = atan2(0.68, com[2] + 0.00053) / (M_PI / 180);
+  double front = atan2(0.65785 - com[0], com[2] + 0.00053) / (M_PI / 180);
+  double rear = atan2(com[0] + 0.64215, com[2] + 0.00057) / (M_PI / 180);
+  double want = fmin(side, fmin(front, rear));
+  printf("axle rounding: hull of %d points, margin %.3f deg (edges %.3f / %.3f / %.3f)\n", n,
+         sim_tipover_margin(pts, 12, com, g) / (M_PI / 180), side, front, rear);
+  ENSURE_NEAR(sim_tipover_margin(pts, 12, com, g) / (M_PI / 180), want, 0.01);
+}
+
 int main(void) {
   test_worked_example();
   test_tipover_margin();
@@ -472,5 +504,6 @@ int main(void) {
   test_inertial_term();
   test_moment();
   test_degenerate();
+  test_axle_rounding();
   return ENSURE_DONE();
 }
