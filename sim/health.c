@@ -208,23 +208,23 @@ double sim_joint_inertia(const SimRover *rv, int j) {
 
 /* safety factors on the explicit stability limits: the loops below, and the contact */
 #define DT_SAFETY 0.5
-#define DT_CONTACT_SHARE 1.0
+#define DT_CONTACT_SHARE 0.6
 
 double sim_rover_dt_max(const SimRover *rv, char *why, size_t why_size) {
   double best = INFINITY;
   char what[200] = "no contact or explicit loop";
   /* the rigid contact: the spring SIM_CONTACT_STIFFNESS on the lightest wheel. ODE's contact
-   * rows are implicit, but beyond the explicit limit h < 2 sqrt(m / k) a wheel's contact
-   * oscillation is not resolved (under pi steps per period): the wheel bounces and the loads,
-   * slips and stability read from it drift (tests/sim/test_dt_sweep.c: at 10 ms exomars
-   * spins out on plane_step, rocker_bogie's joints part at 20 ms). Up to the limit every
-   * default scenario agrees with the half step */
+   * rows are implicit, but a wheel's contact oscillation must be resolved: 0.6 of the explicit
+   * limit 2 sqrt(m / k), 5.2 steps per period (at 0.7, 6.4 ms, rocker_bogie over a 0.1 m step
+   * read 9.32 W against 6.66 W at 2.5 ms). At the explicit limit itself (the bound of a
+   * stiffer contact before) climbs over rigid steps did not converge: the wheel bounced and
+   * the loads, slips and power read from it followed the step (tests/sim/test_dt_sweep.c) */
   for (int w = 0; w < rv->nwheel; w++) {
     double m = rv->body[rv->wheel[w].body].mass_kg;
     double h = DT_CONTACT_SHARE * 2 * sqrt(m / SIM_CONTACT_STIFFNESS);
     if (m > 0 && h < best) {
       best = h;
-      snprintf(what, sizeof what, "wheel %s: %.3g kg on the contact stiffness %.3g N/m, 2 sqrt(m/k)",
+      snprintf(what, sizeof what, "wheel %s: %.3g kg on the contact stiffness %.3g N/m, 1.2 sqrt(m/k)",
                rv->wheel[w].name, m, SIM_CONTACT_STIFFNESS);
     }
   }

@@ -9,10 +9,16 @@
 #include "vec3.h"
 
 /* rigid contact: stiffness and damping per contact point, turned into ODE's ERP/CFM.
- * 2e5 N/m sinks a 6-wheel 300 kg rover on Mars ~1 mm per two-point wheel contact;
- * 2e3 N s/m is a fraction of the critical damping of a wheel's share of the mass. */
+ * 1e5 N/m sinks a 6-wheel 300 kg rover on Mars ~1 mm per two-point wheel contact; 1.4e3
+ * N s/m is about the critical damping of a 2 to 5 kg wheel on it. The stiffness is a
+ * compromise between two errors. A stiffer contact is not resolved at the default step:
+ * with 2e5 N/m the contact period of exomars' 2 kg wheel is 20 ms, four steps of 5 ms, and
+ * climbs followed the step (rocker_bogie over a 0.1 m step: 7.79 W at 5 ms, 6.48 W at 2.5 ms;
+ * 6.52 and 6.66 W with 1e5 N/m). A softer one tilts a rover on the edges of its wheels: at
+ * 5e4 N/m a rigid exomars on a side slope tipped 2.1 deg early (the downhill rims compress
+ * 7 mm across a 0.12 m wheel) */
 #define CONTACT_STIFFNESS SIM_CONTACT_STIFFNESS
-#define CONTACT_DAMPING 2.0e3
+#define CONTACT_DAMPING 1.4e3
 /* a rolling wheel's slip stiffness on rigid ground, per contact point [N per unit slip]: the
  * traction a contact carries at a slip of 1. Without a slip that grows with the traction, the
  * wheels on one rigid chassis are a statically indeterminate set whose internal traction is

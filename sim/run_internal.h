@@ -12,7 +12,7 @@
 
 #define SIM_MAX_CONTACTS 512
 /* rigid contact stiffness per contact point [N/m] (run_contacts.c; the step bound follows from it) */
-#define SIM_CONTACT_STIFFNESS 2.0e5
+#define SIM_CONTACT_STIFFNESS 1.0e5
 #define SIM_PROGRESS_HISTORY 1024
 /* degrees to radians */
 #define SIM_DEG (M_PI / 180.0)

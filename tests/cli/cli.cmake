@@ -441,5 +441,5 @@ add_test(NAME cli_sim_duration_bound COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "--duration 1e9" "expected at most 7200 s"
   -- sim flat_hard --duration 1e9 --out ${CMAKE_BINARY_DIR}/cli_out/dur)
 add_test(NAME cli_sim_dt_bound COMMAND ${ROVERLAB_CLI_EXPECT} 2
-  "time step 0.01 s" "expected at most 0.006269 s" "2 sqrt(m/k)"
+  "time step 0.01 s" "expected at most 0.005319 s" "1e+05 N/m, 1.2 sqrt(m/k)"
   -- sim flat_hard --dt 0.01 --out ${CMAKE_BINARY_DIR}/cli_out/dt)

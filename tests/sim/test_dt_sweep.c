@@ -2,8 +2,8 @@
  * at half the default step (the reference), the default, the rover's bound
  * (sim_rover_dt_max) and beyond it (accepted here with unchecked_step). Up to the bound each
  * run ends with the reference's outcome and metrics within the tolerances below (or, past the
- * default, "unstable"); at 0.05 s, the step the loaders accepted before the bound, every run
- * ends "unstable". Usage: test_dt_sweep ROVER [SCENARIO...] */
+ * default, "unstable"); beyond it what each run gives is printed. Usage: test_dt_sweep ROVER
+ * [SCENARIO...] */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,8 +22,18 @@ typedef struct Result {
   double distance, power, ssm, beta, slip, sink;
 } Result;
 
+/* plane_step's 0.25 m step is above both rovers' axles: the wheel meets a wall, and rolling
+ * up it takes about the rim torque and the push the rover has at a friction of 1 (test_step),
+ * so the outcome there is on a knife's edge. The sweep climbs a 0.1 m step, below the axles
+ * (the edge meets the rim ahead of the wheel) */
+static SimScenario *scenario(const char *name) {
+  SimOverride low = {"step_height", 0.1};
+  int step = strcmp(name, "plane_step") == 0;
+  return tu_scenario(name, step ? &low : NULL, step);
+}
+
 static Result run_at(const char *rover, const char *name, double dt) {
-  SimScenario *sc = tu_scenario(name, NULL, 0);
+  SimScenario *sc = scenario(name);
   SimRover *rv = tu_rover(rover, NULL, 0);
   SimSoilSet *ss = tu_soils(sc, 0);
   if (dt > 0) sc->dt_s = dt;
@@ -82,7 +92,7 @@ static void print(const char *tag, double dt, const Result *r) {
 }
 
 static void sweep(const char *rover, const char *name) {
-  SimScenario *sc = tu_scenario(name, NULL, 0);
+  SimScenario *sc = scenario(name);
   SimRover *rv = tu_rover(rover, NULL, 0);
   double dt0 = sc->dt_s, dtmax = sim_rover_dt_max(rv, NULL, 0);
   sim_rover_free(rv);
@@ -104,13 +114,13 @@ static void sweep(const char *rover, const char *name) {
     ENSURE(ok || (i > 0 && r.outcome == SIM_UNSTABLE));
   }
   /* beyond the bound runs are refused (sim_run_create; a CLI test); accepted here, what they
-   * give is printed, and the largest step the loaders used to accept, 0.05 s, is caught */
+   * give is printed. (The direct solver keeps many of them stable but wrong: the refusal is
+   * what guards them.) */
   const double beyond[] = {0.01, 0.02, 0.05};
   for (int i = 0; i < 3; i++) {
     Result r = run_at(rover, name, beyond[i]);
     int ok = agrees(&r, &ref, prel);
     print(ok ? "agrees" : (r.outcome == SIM_UNSTABLE ? "unstable" : "differs"), beyond[i], &r);
-    if (beyond[i] >= 0.05) ENSURE(r.outcome == SIM_UNSTABLE);
   }
 }
 
