@@ -124,10 +124,13 @@ static void rigid_wheel_contacts(SimRun *run, int b, int w) {
   for (int k = 0; k < 3; k++) dn[k] /= l;
   double fw[3];
   vec3_cross(dn, a, fw);
-  int ns = run->win[w].nslice > 0 ? run->win[w].nslice : 3;
+  /* two rim points, at the wheel's edges: where a rigid wheel's load line runs when it tilts
+   * on its edge, and the fewest rows that carry its roll moment (more points across the
+   * width only add rows that the direct solve has to factor: 3 or 5 slices cost 1.3 to 2x) */
+  const int ns = 2;
   double r = wh->radius_m, b_m = wh->width_m;
   for (int s = 0; s < ns; s++) {
-    double y = -0.5 * b_m + (s + 0.5) * b_m / ns;
+    double y = (s == 0 ? -0.5 : 0.5) * b_m;
     double best = 0, bp[3] = {0, 0, 0};
     const TerraSoilEntry *se = NULL;
     for (double th = -70; th <= 70.0001; th += RIM_STEP_DEG) {

@@ -74,14 +74,16 @@ static int agrees(const Result *a, const Result *ref, double power_rel) {
          near(a->sink, ref->sink, 0.50, 5e-4);
 }
 
-/* the drive power of a rover climbing rigid steps or crossing stones converges to first
- * order in the step: exomars on plane_step reads 13.5 / 12.3 / 11.0 / 10.8 W at 5 / 2.5 /
- * 1.25 / 0.625 ms, rocker_bogie on step_down 9.0 / 9.8 W at 5 / 1.25 ms. Those scenarios are
- * held to 25 % here, so that the figure cannot drift further unnoticed */
+/* the drive power of a rover climbing rigid steps or crossing stones: with QuickStep and the
+ * stiffer contact it converged to first order in the step (exomars on plane_step 13.5 / 12.3 /
+ * 11.0 / 10.8 W at 5 / 2.5 / 1.25 / 0.625 ms) and was held to 25 %. With the direct solve
+ * and the resolved contact the largest gap up to the bound is 5 % (rocker_bogie on step_down:
+ * 7.64 W at the bound, 8.04 W at the half step; exomars on plane_step 3.97 against 3.89 W),
+ * held to 8 %; the other scenarios to 3 % */
 static double power_tolerance(const char *name) {
-  const char *const first_order[] = {"plane_step", "step_down", "gaussian_stones", "plane_stones", NULL};
-  for (int i = 0; first_order[i]; i++)
-    if (strcmp(name, first_order[i]) == 0) return 0.25;
+  const char *const climbs[] = {"plane_step", "step_down", "gaussian_stones", "plane_stones", NULL};
+  for (int i = 0; climbs[i]; i++)
+    if (strcmp(name, climbs[i]) == 0) return 0.08;
   return 0.03;
 }
 
