@@ -99,127 +99,279 @@ static int surface_normal(const TerraHeightfield *hf, const TerraWheelIn *in,
   return normalize(n);
 }
 
-void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
-                      const TerraWheelIn *in, TerraWheelState *st, TerraWheelOut *out) {
-  memset(out, 0, sizeof *out);
-  double r = in->r_m, b = in->b_m;
-  int ns = in->nslice < 1 ? 1 : (in->nslice > TERRA_MAX_SLICES ? TERRA_MAX_SLICES : in->nslice);
-  double a[3] = {in->axle[0], in->axle[1], in->axle[2]};
-  double n[3], f[3];
-  if (surface_normal(hf, in, st, n)) { /* axle vertical: the wheel lies flat, no rolling */
-    memset(st->active, 0, sizeof st->active);
-    return;
-  }
-  cross3(a, n, f);
-  if (normalize(f)) {
-    memset(st->active, 0, sizeof st->active);
-    return;
-  }
-  /* travel sense: it turns once the wheel has gone a cell's length the other way */
+/* the wheel on the terrain this step: its frame, its motion and what every slice shares */
+typedef struct WheelPatch {
+  int ns;              /* slices */
+  double r, b, ds;     /* radius, width, slice width [m] */
+  double a[3];         /* the axle */
+  double n[3];         /* normal of the surface ahead */
+  double f[3];         /* heading, a x n */
+  int dir;             /* travel sense along f: +1 / -1 */
+  double d[3], ap[3];  /* travel direction dir f, lateral n x d */
+  double travel;       /* distance rolled along d since the last step [m] */
+  double vx, vy, rw;   /* centre speed along d and ap, rim speed along d [m/s] */
+  double den, denx;    /* the regularised denominators of the slip and the slip angle */
+  double slip, tan_beta;
+  double dig;          /* the slip the slip-sinkage law sees */
+  double rolling;      /* 1 rolling .. 0 at rest */
+  double th_min;       /* the shallowest entry angle read from the nodes ahead [rad] */
+} WheelPatch;
+
+/* the slice resultants summed over the patch */
+typedef struct PatchSums {
+  double T, dT, Fy, dFy, cap, fz, fx, rs_sum, kz;
+  double cap_soil[TERRA_MAX_SOILS]; /* the shear capacity on each soil of the patch */
+  unsigned soils_touched;
+} PatchSums;
+
+/* the last slice evaluated: neighbouring slices on even ground see the same inputs */
+typedef struct SliceMemo {
+  TerraSliceIn in;
+  TerraSliceOut out;
+  const TerraSoilEntry *se;
+  int ok, rc;
+} SliceMemo;
+
+/* geometry of the patch: the surface normal, the heading and the travel sense (which turns
+ * once the wheel has gone a cell's length the other way). returns -1 when the wheel cannot
+ * roll (axle vertical: it lies flat) */
+static int patch_frame(const TerraHeightfield *hf, const TerraWheelIn *in, TerraWheelState *st,
+                       WheelPatch *w, TerraWheelOut *out) {
+  w->r = in->r_m;
+  w->b = in->b_m;
+  w->ns = in->nslice < 1 ? 1 : (in->nslice > TERRA_MAX_SLICES ? TERRA_MAX_SLICES : in->nslice);
+  for (int k = 0; k < 3; k++) w->a[k] = in->axle[k];
+  if (surface_normal(hf, in, st, w->n)) return -1;
+  cross3(w->a, w->n, w->f);
+  if (normalize(w->f)) return -1;
   if (st->dir == 0) st->dir = in->omega < 0 ? -1 : 1;
   if (st->has_last) {
     double dc[3] = {in->c[0] - st->last_c[0], in->c[1] - st->last_c[1], in->c[2] - st->last_c[2]};
-    double along = st->dir * dot3(dc, f);
+    double along = st->dir * dot3(dc, w->f);
     st->back_m = along < 0 ? st->back_m - along : fmax(0.0, st->back_m - along);
     if (st->back_m > TURN_DISTANCE_CELLS * hf->cell_m) {
       st->dir = -st->dir;
       st->back_m = 0;
     }
   }
-  int dir = st->dir;
-  double d[3] = {dir * f[0], dir * f[1], dir * f[2]}, ap[3];
-  cross3(n, d, ap);
-  memcpy(out->n, n, sizeof out->n);
-  memcpy(out->d, d, sizeof out->d);
-  memcpy(out->a, ap, sizeof out->a);
+  w->dir = st->dir;
+  for (int k = 0; k < 3; k++) w->d[k] = w->dir * w->f[k];
+  cross3(w->n, w->d, w->ap);
+  memcpy(out->n, w->n, sizeof out->n);
+  memcpy(out->d, w->d, sizeof out->d);
+  memcpy(out->a, w->ap, sizeof out->a);
+  return 0;
+}
 
-  double travel = 0;
+/* geometry of the patch: how far the wheel rolled since the last step, the pressed-surface
+ * references and the shear displacement carried along with it */
+static void patch_travel(const TerraHeightfield *hf, const TerraWheelIn *in, TerraWheelState *st,
+                         WheelPatch *w) {
+  const double *n = w->n;
+  w->travel = 0;
   if (st->has_last) {
     double dc[3] = {in->c[0] - st->last_c[0], in->c[1] - st->last_c[1], in->c[2] - st->last_c[2]};
-    travel = fabs(dot3(dc, d));
+    w->travel = fabs(dot3(dc, w->d));
     /* the pressed-surface references follow the local plane to where the wheel is now, so that
      * going down a slope is not taken for the ground falling away */
     double nz = n[2] > 0.2 ? n[2] : 0.2, dz = -(n[0] * dc[0] + n[1] * dc[1]) / nz;
-    for (int k = 0; k < ns; k++) st->surf[k] += dz;
+    for (int k = 0; k < w->ns; k++) st->surf[k] += dz;
   }
   /* the shear displacement under the patch: the rim's slip velocity along the heading f and
    * the lateral velocity along the axle, over the last step; refreshed as the wheel rolls */
-  {
-    double vfw = dot3(in->v, f), va = dot3(in->v, a);
-    double uf = r * in->omega - vfw;
-    double Lc = r * fmax(st->theta1[0], 0.1) + hf->cell_m;
-    double keep = fmax(0.0, 1.0 - travel / Lc);
-    if (in->dt_s > 0) {
-      st->shear_j[0] = st->shear_j[0] * keep + uf * in->dt_s;
-      st->shear_j[1] = st->shear_j[1] * keep + va * in->dt_s;
-    }
+  double vfw = dot3(in->v, w->f), va = dot3(in->v, w->a);
+  double uf = w->r * in->omega - vfw;
+  double Lc = w->r * fmax(st->theta1[0], 0.1) + hf->cell_m;
+  double keep = fmax(0.0, 1.0 - w->travel / Lc);
+  if (in->dt_s > 0) {
+    st->shear_j[0] = st->shear_j[0] * keep + uf * in->dt_s;
+    st->shear_j[1] = st->shear_j[1] * keep + va * in->dt_s;
   }
   memcpy(st->last_c, in->c, sizeof st->last_c);
   st->has_last = 1;
+}
 
-  /* slip and slip angle in the front frame */
-  double vx = dot3(in->v, d), vy = dot3(in->v, ap);
-  double rw = r * dir * in->omega;
-  double den = fmax(fmax(fabs(rw), fabs(vx)), V_EPS);
-  double s = (rw - vx) / den;
+/* geometry of the patch: slip and slip angle in the front frame, the slip the slip-sinkage
+ * law sees, how far the wheel is from rest */
+static void patch_slip(const TerraHeightfield *hf, const TerraWheelIn *in, TerraWheelState *st,
+                       WheelPatch *w, TerraWheelOut *out) {
+  double r = w->r;
+  w->vx = dot3(in->v, w->d);
+  w->vy = dot3(in->v, w->ap);
+  w->rw = r * w->dir * in->omega;
+  double vx = w->vx, rw = w->rw;
+  w->den = fmax(fmax(fabs(rw), fabs(vx)), V_EPS);
+  double s = (rw - vx) / w->den;
   if (s > 1) s = 1;
   if (s < -1) s = -1;
-  double denx = fmax(fabs(vx), V_EPS);
-  double tb = vy / denx;
+  w->denx = fmax(fabs(vx), V_EPS);
+  w->slip = s;
+  w->tan_beta = w->vy / w->denx;
   out->slip = s;
-  out->tan_beta = tb;
+  out->tan_beta = w->tan_beta;
   /* slip-sinkage is reached by digging: the slip it sees relaxes toward the slip (faded out
    * at rest) while the rim sweeps about one contact length of soil */
   double dig_target = s * fmin(1.0, fmax(fabs(rw), fabs(vx)) / V_DIG);
   double contact_len = r * fmax(st->theta1[0], 0.1) + hf->cell_m;
   double sweep = fmin(1.0, fabs(rw) * (in->dt_s > 0 ? in->dt_s : 0) / contact_len);
   st->dig_slip += (dig_target - st->dig_slip) * sweep;
-  double dig = st->dig_slip;
-  double rolling = fmin(1.0, fmax(0.0, fmax(vx, rw)) / V_ROLL);
+  w->dig = st->dig_slip;
+  w->rolling = fmin(1.0, fmax(0.0, fmax(vx, rw)) / V_ROLL);
+  w->ds = w->b / w->ns;
+  w->th_min = fmin(asin(fmin(0.99, 1.5 * M_SQRT2 * hf->cell_m / r)), 0.5 * THETA_MAX);
+}
 
-  double ds = b / ns;
-  double th_min = fmin(asin(fmin(0.99, 1.5 * M_SQRT2 * hf->cell_m / r)), 0.5 * THETA_MAX);
-  double T = 0, dT = 0, Fy = 0, dFy = 0, cap = 0, fz = 0, fx = 0, rs_sum = 0, kz = 0;
-  double cap_soil[TERRA_MAX_SOILS] = {0}; /* the shear capacity on each soil of the patch */
-  unsigned soils_touched = 0;
-  TerraSliceIn prev_in;
-  TerraSliceOut prev_out;
-  const TerraSoilEntry *prev_se = NULL;
-  int prev_ok = 0, prev_rc = 0;
-  memset(&prev_in, 0, sizeof prev_in);
-  memset(&prev_out, 0, sizeof prev_out);
-  for (int k = 0; k < ns; k++) {
+/* geometry of the patch under slice k (centre ck): the entry angle, from the terrain ahead
+ * and the surface the slice is pressed into. Where the surface ahead falls away (the wheel
+ * reaching a rut or a pit) the soil under the wheel still carries it until it has rolled a
+ * contact length on: the reference falls with the travel, not at once. Where it rises, the
+ * wheel meets it at once. Updates the slice's reference and entry angle in st. */
+static double slice_entry(const TerraHeightfield *hf, TerraWheelState *st, const WheelPatch *w,
+                          int k, const double ck[3], int *buried) {
+  double r = w->r;
+  const double *n = w->n;
+  double th_prev = st->theta1[k];
+  double th1 = entry_angle(hf, ck, n, w->d, r, w->th_min, th_prev, buried);
+  double nz = n[2] > 0.2 ? n[2] : 0.2;
+  double bottom = ck[2] - r * n[2]; /* world height of the lowest rim point */
+  double surf = bottom + (th1 > 0 ? r * (1 - cos(th1)) : gap_surface(hf, ck, n, r)) / nz;
+  if (st->surf_valid[k] && surf < st->surf[k]) {
+    double Lc = r * sin(th_prev > 0.05 ? th_prev : 0.05) + hf->cell_m;
+    surf = st->surf[k] + (surf - st->surf[k]) * fmin(1.0, w->travel / Lc);
+    double z = (surf - bottom) * nz;
+    if (z > 0 && z < r * (1 - cos(THETA_MAX))) th1 = acos(1 - z / r);
+  } else if (!(th1 > 0)) {
+    /* the rim ahead is clear (the ground drops into a deeper rut ahead) while the soil under
+     * the lowest point stands above it: the wheel stands in that soil, at the entry its depth
+     * gives, until it has rolled down into the lower ground */
+    double z = (surf - bottom) * nz;
+    if (z > 0 && z < r * (1 - cos(THETA_MAX))) th1 = acos(1 - z / r);
+  }
+  st->surf[k] = surf;
+  st->surf_valid[k] = 1;
+  st->theta1[k] = th1;
+  return th1;
+}
+
+/* slice stresses: what the model of soil sid is asked for slice k at entry angle th1 (local
+ * sinkage zl): the wheel's motion, its own unloading, the soil ahead as earlier passes left
+ * it, and the model's state block for this wheel */
+static void slice_input(const TerraHeightfield *hf, const TerraSoilTable *soils,
+                        const TerraWheelIn *in, TerraWheelState *st, const WheelPatch *w, int k,
+                        const double ck[3], int sid, double th1, double zl, TerraSliceIn *si) {
+  double r = w->r;
+  const double *d = w->d;
+  const TerraSoilEntry *se = &soils->e[sid];
+  /* this wheel's own unloading: the imprint it left is refreshed as it rolls on */
+  double L = r * th1 + hf->cell_m;
+  if (st->z_peak[k] > zl) st->z_peak[k] -= (st->z_peak[k] - zl) * fmin(1.0, w->travel / L);
+  if (zl > st->z_peak[k]) st->z_peak[k] = zl;
+  memset(si, 0, sizeof *si);
+  si->struct_size = sizeof *si;
+  si->r_m = r;
+  si->b_m = w->b;
+  si->ds_m = w->ds;
+  si->theta1_rad = th1;
+  si->slip = w->slip;
+  si->sinkage_slip = w->dig;
+  si->sinkage_slip_given = 1;
+  si->out_size = sizeof(TerraSliceOut);
+  si->resting = 1 - w->rolling;
+  si->tan_beta = w->tan_beta;
+  si->gravity_m_s2 = in->gravity_m_s2;
+  si->unload_m = soils->own_unloading ? st->z_peak[k] - zl : 0;
+  /* the soil ahead, at the entry: what earlier passes left */
+  double xe = r * sin(th1) + hf->cell_m;
+  long node = terra_hf_node(hf, ck[0] + xe * d[0], ck[1] + xe * d[1]);
+  if (node >= 0 && hf->sink[node] > hf->dep[node]) {
+    si->pre_sink_m = hf->sink[node] - hf->dep[node];
+    si->pre_zu_m = hf->zu[node];
+    si->pre_pu_Pa = hf->pu[node];
+  }
+  if (w->ns == 1) si->sidewall = w->tan_beta >= 0 ? 1 : -1;
+  else if (k == w->ns - 1) si->sidewall = w->dir;
+  else if (k == 0) si->sidewall = -w->dir;
+  si->grouser_count = in->grouser_count;
+  si->grouser_height_m = in->grouser_height_m;
+  if (terra_model_state_size(se->model)) {
+    /* a model with its own memory: this wheel's block for the soil, made on first touch */
+    if (!st->model_ready[sid]) {
+      terra_model_state_init(se->model, st->model_state[sid], &se->soil, se->param);
+      st->model_ready[sid] = 1;
+    }
+    si->state = st->model_state[sid];
+    si->slice_index = k;
+    si->nslice = w->ns;
+  }
+}
+
+/* slice stresses: the model's answer for slice k, or the last slice's when the inputs are the
+ * same (a model with state sees its slice index, so it is called for each). returns the
+ * model's code */
+static int slice_eval(const TerraSoilEntry *se, int k, const TerraSliceIn *si, SliceMemo *memo,
+                      TerraSliceOut *so) {
+  memset(so, 0, sizeof *so);
+  if (k > 0 && memo->ok && memo->se == se && memcmp(si, &memo->in, sizeof *si) == 0) {
+    *so = memo->out;
+    return memo->rc;
+  }
+  int rc = se->model->slice(&se->soil, se->param, si, so);
+  memo->in = *si;
+  memo->out = *so;
+  memo->rc = rc;
+  memo->se = se;
+  memo->ok = 1;
+  return rc;
+}
+
+/* a slice result the host can use: every figure finite, the shear radius within reach */
+static int slice_finite(const TerraSliceOut *so, double r) {
+  return isfinite(so->fz_N) && isfinite(so->fx_N) && isfinite(so->fy_N) &&
+         isfinite(so->torque_Nm) && isfinite(so->dtorque_dslip) &&
+         isfinite(so->dfy_dtanbeta) && isfinite(so->shear_cap_N) &&
+         isfinite(so->rebound_m) && isfinite(so->sinkage_m) &&
+         isfinite(so->sigma_max_Pa) && isfinite(so->shear_radius_m) &&
+         so->shear_radius_m >= 0 && so->shear_radius_m < 10 * r;
+}
+
+/* sums: one slice's resultants on soil se (id sid, local sinkage zl) added to the patch's */
+static void sums_add(PatchSums *sum, const TerraSoilEntry *se, int sid, const TerraSliceOut *so,
+                     double zl, double r, TerraWheelOut *out) {
+  out->soil_slices++;
+  sum->fz += so->fz_N;
+  sum->fx += so->fx_N;
+  /* support stiffness: W grows about as z^(n + 1/2) (Bekker's rigid wheel) */
+  if (so->fz_N > 0) sum->kz += (se->soil.n + 0.5) * so->fz_N / fmax(zl, 1e-4);
+  sum->Fy += so->fy_N;
+  sum->dFy += so->dfy_dtanbeta;
+  sum->T += so->torque_Nm;
+  sum->dT += so->dtorque_dslip;
+  sum->cap += so->shear_cap_N;
+  sum->cap_soil[sid] += so->shear_cap_N;
+  sum->soils_touched |= 1u << sid;
+  sum->rs_sum += so->shear_radius_m > 0 ? so->shear_radius_m : r;
+  if (so->sinkage_m > out->sinkage_m) out->sinkage_m = so->sinkage_m;
+}
+
+/* slice stresses over the patch: each slice's entry angle, its soil model's stresses, summed;
+ * slices over rigid soil are counted and left to the multibody contact */
+static void patch_slices(const TerraHeightfield *hf, const TerraSoilTable *soils,
+                         const TerraWheelIn *in, TerraWheelState *st, const WheelPatch *w,
+                         PatchSums *sum, TerraWheelOut *out) {
+  double r = w->r, b = w->b;
+  const double *n = w->n, *a = w->a;
+  SliceMemo memo;
+  memset(&memo, 0, sizeof memo);
+  memset(sum, 0, sizeof *sum);
+  for (int k = 0; k < w->ns; k++) {
     st->active[k] = 0;
-    double y = -0.5 * b + (k + 0.5) * ds;
+    double y = -0.5 * b + (k + 0.5) * w->ds;
     double ck[3] = {in->c[0] + y * a[0], in->c[1] + y * a[1], in->c[2] + y * a[2]};
     int sid = terra_hf_soil_at(hf, ck[0] - r * n[0], ck[1] - r * n[1], 0);
     if (sid >= soils->n) sid = 0;
     const TerraSoilEntry *se = &soils->e[sid];
     int buried = 0;
-    double th_prev = st->theta1[k];
-    double th1 = entry_angle(hf, ck, n, d, r, th_min, th_prev, &buried);
-    /* the surface the wheel is pressed into, as a height along n above its lowest point.
-     * Where the surface ahead falls away (the wheel reaching a rut or a pit) the soil under
-     * the wheel still carries it until it has rolled a contact length on: the reference
-     * falls with the travel, not at once. Where it rises, the wheel meets it at once. */
-    double nz = n[2] > 0.2 ? n[2] : 0.2;
-    double bottom = ck[2] - r * n[2]; /* world height of the lowest rim point */
-    double surf = bottom + (th1 > 0 ? r * (1 - cos(th1)) : gap_surface(hf, ck, n, r)) / nz;
-    if (st->surf_valid[k] && surf < st->surf[k]) {
-      double Lc = r * sin(th_prev > 0.05 ? th_prev : 0.05) + hf->cell_m;
-      surf = st->surf[k] + (surf - st->surf[k]) * fmin(1.0, travel / Lc);
-      double z = (surf - bottom) * nz;
-      if (z > 0 && z < r * (1 - cos(THETA_MAX))) th1 = acos(1 - z / r);
-    } else if (!(th1 > 0)) {
-      /* the rim ahead is clear (the ground drops into a deeper rut ahead) while the soil under
-       * the lowest point stands above it: the wheel stands in that soil, at the entry its depth
-       * gives, until it has rolled down into the lower ground */
-      double z = (surf - bottom) * nz;
-      if (z > 0 && z < r * (1 - cos(THETA_MAX))) th1 = acos(1 - z / r);
-    }
-    st->surf[k] = surf;
-    st->surf_valid[k] = 1;
-    st->theta1[k] = th1;
+    double th1 = slice_entry(hf, st, w, k, ck, &buried);
     if (se->model->flags & TERRA_MODEL_RIGID) {
       if (th1 > 0) out->rigid_slices++;
       st->z_peak[k] = 0;
@@ -230,70 +382,11 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
       continue;
     }
     double zl = r * (1 - cos(th1));
-    /* this wheel's own unloading: the imprint it left is refreshed as it rolls on */
-    double L = r * th1 + hf->cell_m;
-    if (st->z_peak[k] > zl) st->z_peak[k] -= (st->z_peak[k] - zl) * fmin(1.0, travel / L);
-    if (zl > st->z_peak[k]) st->z_peak[k] = zl;
     TerraSliceIn si;
-    memset(&si, 0, sizeof si);
-    si.struct_size = sizeof si;
-    si.r_m = r;
-    si.b_m = b;
-    si.ds_m = ds;
-    si.theta1_rad = th1;
-    si.slip = s;
-    si.sinkage_slip = dig;
-    si.sinkage_slip_given = 1;
-    si.out_size = sizeof(TerraSliceOut);
-    si.resting = 1 - rolling;
-    si.tan_beta = tb;
-    si.gravity_m_s2 = in->gravity_m_s2;
-    si.unload_m = soils->own_unloading ? st->z_peak[k] - zl : 0;
-    /* the soil ahead, at the entry: what earlier passes left */
-    double xe = r * sin(th1) + hf->cell_m;
-    long node = terra_hf_node(hf, ck[0] + xe * d[0], ck[1] + xe * d[1]);
-    if (node >= 0 && hf->sink[node] > hf->dep[node]) {
-      si.pre_sink_m = hf->sink[node] - hf->dep[node];
-      si.pre_zu_m = hf->zu[node];
-      si.pre_pu_Pa = hf->pu[node];
-    }
-    if (ns == 1) si.sidewall = tb >= 0 ? 1 : -1;
-    else if (k == ns - 1) si.sidewall = dir;
-    else if (k == 0) si.sidewall = -dir;
-    si.grouser_count = in->grouser_count;
-    si.grouser_height_m = in->grouser_height_m;
-    if (terra_model_state_size(se->model)) {
-      /* a model with its own memory: this wheel's block for the soil, made on first touch */
-      if (!st->model_ready[sid]) {
-        terra_model_state_init(se->model, st->model_state[sid], &se->soil, se->param);
-        st->model_ready[sid] = 1;
-      }
-      si.state = st->model_state[sid];
-      si.slice_index = k;
-      si.nslice = ns;
-    }
-    /* neighbouring slices on even ground see the same inputs: evaluate once (a model with
-     * state sees its slice index, so it is called for each) */
+    slice_input(hf, soils, in, st, w, k, ck, sid, th1, zl, &si);
     TerraSliceOut so;
-    memset(&so, 0, sizeof so);
-    int rc;
-    if (k > 0 && prev_ok && prev_se == se && memcmp(&si, &prev_in, sizeof si) == 0) {
-      so = prev_out;
-      rc = prev_rc;
-    } else {
-      rc = se->model->slice(&se->soil, se->param, &si, &so);
-      prev_in = si;
-      prev_out = so;
-      prev_rc = rc;
-      prev_se = se;
-      prev_ok = 1;
-    }
-    int finite = isfinite(so.fz_N) && isfinite(so.fx_N) && isfinite(so.fy_N) &&
-                 isfinite(so.torque_Nm) && isfinite(so.dtorque_dslip) &&
-                 isfinite(so.dfy_dtanbeta) && isfinite(so.shear_cap_N) &&
-                 isfinite(so.rebound_m) && isfinite(so.sinkage_m) &&
-                 isfinite(so.sigma_max_Pa) && isfinite(so.shear_radius_m) &&
-                 so.shear_radius_m >= 0 && so.shear_radius_m < 10 * r;
+    int rc = slice_eval(se, k, &si, &memo, &so);
+    int finite = slice_finite(&so, r);
     /* a degenerate slice (buried past the model's arc, a wall, a non-finite result) is one
      * warning when it starts, not one per step while it lasts */
     int degen = rc || buried || !finite;
@@ -309,99 +402,116 @@ void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
     }
     st->rebound[k] = so.rebound_m;
     st->sigma[k] = so.sigma_max_Pa;
-    out->soil_slices++;
-    fz += so.fz_N;
-    fx += so.fx_N;
-    /* support stiffness: W grows about as z^(n + 1/2) (Bekker's rigid wheel) */
-    if (so.fz_N > 0) kz += (se->soil.n + 0.5) * so.fz_N / fmax(zl, 1e-4);
-    Fy += so.fy_N;
-    dFy += so.dfy_dtanbeta;
-    T += so.torque_Nm;
-    dT += so.dtorque_dslip;
-    cap += so.shear_cap_N;
-    cap_soil[sid] += so.shear_cap_N;
-    soils_touched |= 1u << sid;
-    rs_sum += so.shear_radius_m > 0 ? so.shear_radius_m : r;
-    if (so.sinkage_m > out->sinkage_m) out->sinkage_m = so.sinkage_m;
+    sums_add(sum, se, sid, &so, zl, r, out);
   }
-  if (!out->soil_slices) return;
+}
 
-  double rs = rs_sum / out->soil_slices;
+/* sums: the patch's resultants split for the semi-implicit step, the shear at the rim
+ * linearised in the slip velocity, the lateral force in the lateral speed */
+static void patch_resultants(const TerraWheelIn *in, const WheelPatch *w, const PatchSums *sum,
+                             TerraWheelOut *out) {
+  double rs = sum->rs_sum / out->soil_slices;
+  double den = w->den, denx = w->denx, vx = w->vx, vy = w->vy, rw = w->rw;
   out->shear_radius_m = rs;
-  out->fz_N = fz;
-  out->fx_N = fx;
-  out->fy_N = Fy;
-  out->torque_Nm = T;
-  for (int k = 0; k < 3; k++) out->point[k] = in->c[k] - rs * n[k];
+  out->fz_N = sum->fz;
+  out->fx_N = sum->fx;
+  out->fy_N = sum->Fy;
+  out->torque_Nm = sum->T;
+  for (int k = 0; k < 3; k++) out->point[k] = in->c[k] - rs * w->n[k];
   /* the shear: the soil's torque T acts as a force T/rs at the rim; the slip velocity enters
    * s through u / den, so dF/du = (dT/ds) / (rs den) */
-  out->shear_N = T / rs;
-  out->shear_u0 = rs * dir * in->omega - vx;
+  out->shear_N = sum->T / rs;
+  out->shear_u0 = rs * w->dir * in->omega - vx;
   /* the slope is the larger of the local one and the secant to the origin: once the shear
    * saturates its local slope vanishes, and a step linearised on it would not pull the slip
    * back; the secant does (the force is odd in the slip to first order) */
-  out->shear_c = fmax(fmax(dT / (rs * den), fabs(out->shear_N) / fmax(fabs(rw - vx), 0.1 * den)),
+  out->shear_c = fmax(fmax(sum->dT / (rs * den),
+                           fabs(out->shear_N) / fmax(fabs(rw - vx), 0.1 * den)),
                       1.0);
-  out->shear_cap_N = fmax(cap, fabs(out->shear_N));
-  out->lat_N = Fy;
-  out->lat_c = fmax(fmax(-dFy / denx, fabs(Fy) / fmax(fabs(vy), 0.1 * denx)), 1.0);
+  out->shear_cap_N = fmax(sum->cap, fabs(out->shear_N));
+  out->lat_N = sum->Fy;
+  out->lat_c = fmax(fmax(-sum->dFy / denx, fabs(sum->Fy) / fmax(fabs(vy), 0.1 * denx)), 1.0);
   out->lat_v0 = vy;
-  out->lat_cap_N = fmax(cap, fabs(Fy));
-  out->normal_k = kz > 1.0 ? kz : 1.0;
+  out->lat_cap_N = fmax(sum->cap, fabs(sum->Fy));
+  out->normal_k = sum->kz > 1.0 ? sum->kz : 1.0;
   /* what remains at the centre: the horizontal balance of normal stress and the part of the
    * shear the rim force does not carry */
-  double rest = fx - out->shear_N;
-  for (int k = 0; k < 3; k++) out->f_centre[k] = rest * d[k];
+  double rest = sum->fx - out->shear_N;
+  for (int k = 0; k < 3; k++) out->f_centre[k] = rest * w->d[k];
+}
 
-  /* near rest the slip (a ratio of speeds) means nothing, and holding a load through it would
-   * need a slip velocity: the wheel would creep. There the shear follows the soil's shear
-   * displacement under the patch instead, tau = tau_max (1 - exp(-j / K)) with j accumulated
-   * from the rim's slip velocity (and refreshed as the wheel rolls a contact length on); the
-   * two blend below V_STICK. Both directions, longitudinal and lateral. */
-  /* the blend follows the wheel's speed low-passed over STICK_TAU, so that a dither of the
-   * speed loop at rest does not toggle it */
-  double V = fmax(fabs(rw), fabs(vx)), h = in->dt_s;
+/* near-rest blend. Near rest the slip (a ratio of speeds) means nothing, and holding a load
+ * through it would need a slip velocity: the wheel would creep. There the shear follows the
+ * soil's shear displacement under the patch instead, tau = tau_max (1 - exp(-j / K)) with j
+ * accumulated from the rim's slip velocity (and refreshed as the wheel rolls a contact length
+ * on); the two blend below V_STICK. Both directions, longitudinal and lateral. The blend
+ * follows the wheel's speed low-passed over STICK_TAU, so that a dither of the speed loop at
+ * rest does not toggle it. */
+static void near_rest_blend(const TerraSoilTable *soils, const TerraWheelIn *in,
+                            TerraWheelState *st, const WheelPatch *w, const PatchSums *sum,
+                            TerraWheelOut *out) {
+  int dir = w->dir;
+  double V = fmax(fabs(w->rw), fabs(w->vx)), h = in->dt_s;
   if (h > 0) st->v_slow += (V - st->v_slow) * fmin(1.0, h / STICK_TAU);
   double wgt = fmin(1.0, st->v_slow / V_STICK);
-  if (wgt < 1 && h > 0) {
-    double cap_s = cap > 0 ? cap : 0;
-    double Jd = dir * st->shear_j[0], Ja = st->shear_j[1]; /* along d, along the axle a */
-    /* each soil under the patch with its own shear moduli, over the share of the shear
-     * capacity its slices carry */
-    double Fd = 0, cd = 0, Fa = 0, ca = 0;
-    int first = 1;
-    for (int q = 0; q < soils->n && q < TERRA_MAX_SOILS; q++) {
-      if (!(soils_touched & (1u << q))) continue;
-      const TerraSoil *sq = &soils->e[q].soil;
-      double Ky = sq->Ky_m > 0 ? sq->Ky_m : sq->K_m;
-      double K = sq->K_m > 0 ? sq->K_m : 0.01;
-      if (!(Ky > 0)) Ky = K;
-      double cq = cap_soil[q] > 0 ? cap_soil[q] : 0;
-      double ex = exp(-fabs(Jd) / K), ey = exp(-fabs(Ja) / Ky);
-      double fd = (Jd >= 0 ? 1 : -1) * cq * (1 - ex), dd = cq * ex / K * h;
-      /* lateral along ap = dir * a: the soil resists the displacement */
-      double fa = -dir * (Ja >= 0 ? 1 : -1) * cq * (1 - ey), da = cq * ey / Ky * h;
-      if (first) {
-        Fd = fd, cd = dd, Fa = fa, ca = da;
-        first = 0;
-      } else {
-        Fd += fd, cd += dd, Fa += fa, ca += da;
-      }
+  if (!(wgt < 1 && h > 0)) return;
+  double cap_s = sum->cap > 0 ? sum->cap : 0;
+  double Jd = dir * st->shear_j[0], Ja = st->shear_j[1]; /* along d, along the axle a */
+  /* each soil under the patch with its own shear moduli, over the share of the shear
+   * capacity its slices carry */
+  double Fd = 0, cd = 0, Fa = 0, ca = 0;
+  int first = 1;
+  for (int q = 0; q < soils->n && q < TERRA_MAX_SOILS; q++) {
+    if (!(sum->soils_touched & (1u << q))) continue;
+    const TerraSoil *sq = &soils->e[q].soil;
+    double Ky = sq->Ky_m > 0 ? sq->Ky_m : sq->K_m;
+    double K = sq->K_m > 0 ? sq->K_m : 0.01;
+    if (!(Ky > 0)) Ky = K;
+    double cq = sum->cap_soil[q] > 0 ? sum->cap_soil[q] : 0;
+    double ex = exp(-fabs(Jd) / K), ey = exp(-fabs(Ja) / Ky);
+    double fd = (Jd >= 0 ? 1 : -1) * cq * (1 - ex), dd = cq * ex / K * h;
+    /* lateral along ap = dir * a: the soil resists the displacement */
+    double fa = -dir * (Ja >= 0 ? 1 : -1) * cq * (1 - ey), da = cq * ey / Ky * h;
+    if (first) {
+      Fd = fd, cd = dd, Fa = fa, ca = da;
+      first = 0;
+    } else {
+      Fd += fd, cd += dd, Fa += fa, ca += da;
     }
-    /* linearised in this step's slip velocity u (along d) and lateral speed (along ap) */
-    double sN = wgt * (out->shear_N - out->shear_c * out->shear_u0) + (1 - wgt) * Fd;
-    double sc = wgt * out->shear_c + (1 - wgt) * cd;
-    double lN = wgt * (out->lat_N + out->lat_c * out->lat_v0) + (1 - wgt) * Fa;
-    double lc = wgt * out->lat_c + (1 - wgt) * ca;
-    out->shear_N = sN;
-    out->shear_c = fmax(sc, 1.0);
-    out->shear_u0 = 0;
-    out->shear_cap_N = fmax(cap_s, fabs(sN));
-    out->lat_N = lN;
-    out->lat_c = fmax(lc, 1.0);
-    out->lat_v0 = 0;
-    out->lat_cap_N = fmax(cap_s, fabs(lN));
   }
+  /* linearised in this step's slip velocity u (along d) and lateral speed (along ap) */
+  double sN = wgt * (out->shear_N - out->shear_c * out->shear_u0) + (1 - wgt) * Fd;
+  double sc = wgt * out->shear_c + (1 - wgt) * cd;
+  double lN = wgt * (out->lat_N + out->lat_c * out->lat_v0) + (1 - wgt) * Fa;
+  double lc = wgt * out->lat_c + (1 - wgt) * ca;
+  out->shear_N = sN;
+  out->shear_c = fmax(sc, 1.0);
+  out->shear_u0 = 0;
+  out->shear_cap_N = fmax(cap_s, fabs(sN));
+  out->lat_N = lN;
+  out->lat_c = fmax(lc, 1.0);
+  out->lat_v0 = 0;
+  out->lat_cap_N = fmax(cap_s, fabs(lN));
+}
+
+void terra_wheel_soil(const TerraHeightfield *hf, const TerraSoilTable *soils,
+                      const TerraWheelIn *in, TerraWheelState *st, TerraWheelOut *out) {
+  memset(out, 0, sizeof *out);
+  /* geometry of the patch */
+  WheelPatch w;
+  if (patch_frame(hf, in, st, &w, out)) {
+    memset(st->active, 0, sizeof st->active);
+    return;
+  }
+  patch_travel(hf, in, st, &w);
+  patch_slip(hf, in, st, &w, out);
+  /* slice stresses, summed */
+  PatchSums sum;
+  patch_slices(hf, soils, in, st, &w, &sum, out);
+  if (!out->soil_slices) return;
+  patch_resultants(in, &w, &sum, out);
+  /* near rest: the shear from the shear displacement */
+  near_rest_blend(soils, in, st, &w, &sum, out);
 }
 
 /* adds a volume of soil at the node nearest (x, y), or counts it lost off the grid */
