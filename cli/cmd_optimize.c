@@ -9,6 +9,7 @@
 #include "common.h"
 #include "optim.h"
 #include "plot.h"
+#include "sim.h"
 
 void usage_optimize(FILE *f) {
   fputs("usage: roverlab optimize PROBLEM [options]\n\n"
@@ -130,7 +131,7 @@ static int optimize(int argc, char **argv, int rank, int size) {
   }
   const char *assets = cli_assets_dir(assets_flag);
   char ppath[1024], err[2048];
-  if (cli_resolve(assets, "problems", problem, ppath, sizeof ppath)) {
+  if (sim_path_resolve(problem, NULL, assets, "problems", ppath, sizeof ppath) < 0) {
     fprintf(stderr, "roverlab optimize: unknown problem \"%s\": expected a file in %s/problems or "
             "a path to a problem file\n", problem, assets);
     return EXIT_BAD_INPUT;

@@ -17,7 +17,7 @@ void usage_scenarios(FILE *f) {
 
 static int show(const char *assets, const char *name) {
   char path[1024], err[2048];
-  if (cli_resolve(assets, "scenarios", name, path, sizeof path)) {
+  if (sim_path_resolve(name, NULL, assets, "scenarios", path, sizeof path) < 0) {
     fprintf(stderr, "roverlab scenarios: unknown scenario \"%s\": expected a file in %s/scenarios or a path to a scenario file\n", name, assets);
     return EXIT_BAD_INPUT;
   }

@@ -9,6 +9,7 @@
 
 #include "common.h"
 #include "optim.h"
+#include "sim.h"
 
 void usage_sensitivity(FILE *f) {
   fputs("usage: roverlab sensitivity PROBLEM --design FILE:ROW --out F.csv [options]\n\n"
@@ -292,7 +293,7 @@ int cmd_sensitivity(int argc, char **argv) {
   }
   const char *assets = cli_assets_dir(assets_flag);
   char ppath[1024], err[4096];
-  if (cli_resolve(assets, "problems", problem, ppath, sizeof ppath)) {
+  if (sim_path_resolve(problem, NULL, assets, "problems", ppath, sizeof ppath) < 0) {
     fprintf(stderr, "roverlab sensitivity: unknown problem \"%s\": expected a file in %s/problems "
             "or a path to a problem file\n", problem, assets);
     return EXIT_BAD_INPUT;

@@ -1,4 +1,4 @@
-/* common.c - what every command shares: the assets and plugin folders, resolving names,
+/* common.c - what every command shares: the assets and plugin folders,
  * numbers from flags, output folders. */
 #include "common.h"
 
@@ -18,23 +18,6 @@ const char *cli_assets_dir(const char *flag) {
   struct stat st;
   if (stat(ROVERLAB_ASSETS_BUILD, &st) == 0) return ROVERLAB_ASSETS_BUILD;
   return ROVERLAB_ASSETS_INSTALL;
-}
-
-static int is_path(const char *s) {
-  size_t n = strlen(s);
-  return strchr(s, '/') || (n > 5 && strcmp(s + n - 5, ".json") == 0);
-}
-
-/* a name in assets/<kind>/ or a path; returns 0, or prints the error and returns -1 */
-int cli_resolve(const char *assets, const char *kind, const char *name, char *out,
-                   size_t size) {
-  if (is_path(name)) {
-    snprintf(out, size, "%s", name);
-    return 0;
-  }
-  snprintf(out, size, "%s/%s/%s.json", assets, kind, name);
-  if (access(out, R_OK) == 0) return 0;
-  return -1;
 }
 
 int cli_mkdir_p(const char *dir) {

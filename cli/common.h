@@ -12,8 +12,6 @@
 const char *cli_assets_dir(const char *flag);
 /* the built-in plugin folder: the build tree's, else the installed one */
 const char *cli_plugin_builtin(void);
-/* a name in assets/<kind>/ or a path into out; 0, or -1 when no such file */
-int cli_resolve(const char *assets, const char *kind, const char *name, char *out, size_t size);
 int cli_mkdir_p(const char *dir);
 /* a positive finite number from a flag's value (prints the error) */
 int cli_flag_number(const char *flag, const char *text, double *out);

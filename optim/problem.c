@@ -9,6 +9,7 @@
 #include "benchmarks.h"
 #include "json_read.h"
 #include "optim.h"
+#include "sim.h"
 
 static const char *const k_top_keys[] = {"name", "description", "benchmark", "rover", "variables",
                                          "objectives", "constraints", "cases", "algorithm",
@@ -482,15 +483,10 @@ static int parse_seed(SimJsonCtx *c, const cJSON *seed, OptimProblem *p) {
     return sim_json_fail(c, "$.seed.map", "value %s: expected the path of a map.csv", d);
   }
   snprintf(map, sizeof map, "%s", m->valuestring);
-  const char *slash = strrchr(p->file, '/');
-  if (map[0] == '/' || !slash) {
-    snprintf(p->seed_map, sizeof p->seed_map, "%s", map);
-  } else {
-    int n = snprintf(p->seed_map, sizeof p->seed_map, "%.*s/%s", (int)(slash - p->file), p->file, map);
-    if (n < 0 || (size_t)n >= sizeof p->seed_map)
-      return sim_json_fail(c, "$.seed.map", "a path of %d characters: expected at most %zu", n,
-                           sizeof p->seed_map - 1);
-  }
+  int n = sim_path_resolve(map, p->file, NULL, NULL, p->seed_map, sizeof p->seed_map);
+  if ((size_t)n >= sizeof p->seed_map)
+    return sim_json_fail(c, "$.seed.map", "a path of %d characters: expected at most %zu", n,
+                         sizeof p->seed_map - 1);
   p->seed_share = 0.5;
   const cJSON *sh = cJSON_GetObjectItemCaseSensitive(seed, "share");
   if (sh) {

@@ -89,13 +89,8 @@ typedef struct RoverEval {
 
 /* a path in the problem file is relative to its folder */
 static void relative_to(const char *file, const char *name, char *out, size_t size) {
-  size_t n = strlen(name);
-  int path = strchr(name, '/') || (n > 5 && strcmp(name + n - 5, ".json") == 0);
-  const char *slash = strrchr(file, '/');
-  if (path && name[0] != '/' && slash)
-    snprintf(out, size, "%.*s/%s", (int)(slash - file), file, name);
-  else
-    snprintf(out, size, "%s", name);
+  if (sim_path_is_name(name)) snprintf(out, size, "%s", name);
+  else sim_path_resolve(name, file, NULL, NULL, out, size);
 }
 
 static SimCaseDef case_def(const RoverEval *r, const EvalCase *c, int no_rover) {

@@ -14,22 +14,6 @@ static const char *const k_families[] = {"exomars", "rocker_bogie", "four_wheel"
 
 static const char *label(const char *l, const char *dflt) { return l ? l : dflt; }
 
-static int is_path(const char *s) {
-  size_t n = strlen(s);
-  return strchr(s, '/') || (n > 5 && strcmp(s + n - 5, ".json") == 0);
-}
-
-/* a name in <assets>/<kind>/ or a path into out; 0, or -1 when no such file */
-static int resolve(const char *assets, const char *kind, const char *name, char *out,
-                   size_t size) {
-  if (is_path(name)) {
-    snprintf(out, size, "%s", name);
-    return 0;
-  }
-  snprintf(out, size, "%s/%s/%s.json", assets ? assets : ".", kind, name);
-  return access(out, R_OK) == 0 ? 0 : -1;
-}
-
 void sim_case_free(SimCase *c) {
   if (!c) return;
   sim_rover_free(c->rover);
@@ -41,14 +25,9 @@ void sim_case_free(SimCase *c) {
 /* the rover's file: the definition's, or the scenario's relative to the scenario file */
 static int rover_path(const SimCaseDef *d, const SimScenario *sc, const char *spath, char *out,
                       size_t size, char *err, size_t err_size) {
-  char joined[1100];
   const char *name = d->rover ? d->rover : sc->rover;
-  const char *slash = strrchr(spath, '/');
-  if (!d->rover && is_path(sc->rover) && sc->rover[0] != '/' && slash) {
-    snprintf(joined, sizeof joined, "%.*s/%s", (int)(slash - spath), spath, sc->rover);
-    name = joined;
-  }
-  if (!resolve(d->assets_dir, "rovers", name, out, size) && (d->rover || access(out, F_OK) == 0))
+  if (sim_path_resolve(name, d->rover ? NULL : spath, d->assets_dir, "rovers", out, size) >= 0 &&
+      (d->rover || access(out, F_OK) == 0))
     return 0;
   char list[256] = {0};
   for (int i = 0; k_families[i]; i++)
@@ -72,7 +51,8 @@ int sim_case_load(const SimCaseDef *d, SimCase *c, char *err, size_t err_size) {
              SIM_CASE_MAX_OVERRIDES);
     return -1;
   }
-  if (!d->scenario || resolve(d->assets_dir, "scenarios", d->scenario, spath, sizeof spath)) {
+  if (!d->scenario ||
+      sim_path_resolve(d->scenario, NULL, d->assets_dir, "scenarios", spath, sizeof spath) < 0) {
     snprintf(err, err_size, "unknown scenario \"%s\": expected a file in %s/scenarios or a path "
              "to a scenario file", d->scenario ? d->scenario : "", d->assets_dir);
     return -1;
@@ -100,7 +80,7 @@ int sim_case_load(const SimCaseDef *d, SimCase *c, char *err, size_t err_size) {
     /* a relative path is taken from the current folder */
     char full[4096];
     const char *use = d->soil;
-    if (is_path(d->soil) && d->soil[0] != '/' && realpath(d->soil, full)) use = full;
+    if (!sim_path_is_name(d->soil) && d->soil[0] != '/' && realpath(d->soil, full)) use = full;
     if (strlen(use) >= sizeof sc->soil) {
       snprintf(err, err_size, "%s \"%s\": path too long (at most %zu characters)",
                label(d->soil_label, "--soil"), d->soil, sizeof sc->soil - 1);

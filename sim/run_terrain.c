@@ -81,11 +81,7 @@ int sim_run_build_soil(SimRun *run, char *err, size_t err_size) {
   } else if (sc->relief == SIM_RELIEF_DEM) {
     /* a relative path is relative to the scenario file's folder */
     char path[1100];
-    const char *slash = strrchr(sc->file, '/');
-    if (sc->dem_file[0] == '/' || !slash)
-      snprintf(path, sizeof path, "%s", sc->dem_file);
-    else
-      snprintf(path, sizeof path, "%.*s/%s", (int)(slash - sc->file), sc->file, sc->dem_file);
+    sim_path_resolve(sc->dem_file, sc->file, NULL, NULL, path, sizeof path);
     TerraDem dem;
     size_t L = strlen(path);
     int rc = L > 4 && strcmp(path + L - 4, ".csv") == 0

@@ -50,6 +50,19 @@ typedef struct SimOverride {
 /* parses "name=value" into o; returns 0, or -1 with err filled. */
 int sim_override_parse(const char *text, SimOverride *o, char *err, size_t err_size);
 
+/* ---- file names ----------------------------------------------------------------------- */
+/* 1 when s names an asset (no '/', not ending in ".json"), 0 when it is a path */
+int sim_path_is_name(const char *s);
+
+/* where a file is, into out (size bytes): "a name or a path, relative to the file".
+ * With kind given, a name is the asset <assets_dir>/<kind>/<name>.json (assets_dir NULL: the
+ * current folder). Otherwise, and for a path, an absolute path is itself and a relative one is
+ * taken from the folder of `file` (NULL, or a file without a folder: the current folder).
+ * returns -1 when a name has no readable file (out still holds where it was looked for), else
+ * the length of the whole path (size or more: out was cut). */
+int sim_path_resolve(const char *name, const char *file, const char *assets_dir,
+                     const char *kind, char *out, size_t size);
+
 /* ---- rover ---------------------------------------------------------------------------- */
 typedef struct SimRover SimRover;
 

@@ -8,15 +8,6 @@
 #include <string.h>
 #include <unistd.h>
 
-const char *sim_soil_path(const char *assets_dir, const char *name, char *buf, size_t size) {
-  size_t n = strlen(name);
-  if (strchr(name, '/') || (n > 5 && strcmp(name + n - 5, ".json") == 0))
-    snprintf(buf, size, "%s", name);
-  else
-    snprintf(buf, size, "%s/soils/%s.json", assets_dir ? assets_dir : ".", name);
-  return buf;
-}
-
 /* --textbook: the classic steady-state Wong-Reece solution. These model parameters are set
  * to these values where the model has them: no rebound (exit angle 0), no slip-sinkage (also
  * none under skid), no bulldozing, no grousers, and the straight-line stress-peak law
@@ -40,12 +31,9 @@ static int add_scenario_soil(SimSoilSet *set, const SimScenario *sc, const char 
   else snprintf(origin, sizeof origin, "%s \"%s\"", path[0] ? path : "soil", name);
   /* a soil the caller gave (--soil) is not relative to the scenario */
   if (path[0] && path[0] != '$') return add_soil(set, name, req, origin, err, err_size);
-  const char *slash = strrchr(sc->file, '/');
-  size_t n = strlen(name);
-  int is_path = strchr(name, '/') || (n > 5 && strcmp(name + n - 5, ".json") == 0);
-  if (!is_path || name[0] == '/' || !slash) return add_soil(set, name, req, origin, err, err_size);
+  if (sim_path_is_name(name)) return add_soil(set, name, req, origin, err, err_size);
   char joined[600];
-  snprintf(joined, sizeof joined, "%.*s/%s", (int)(slash - sc->file), sc->file, name);
+  sim_path_resolve(name, sc->file, NULL, NULL, joined, sizeof joined);
   return add_soil(set, joined, req, origin, err, err_size);
 }
 
@@ -93,10 +81,9 @@ static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req
   int i = set->n;
   char path[600];
   SimSoil *s = &set->soil[i];
-  sim_soil_path(req->assets_dir, name, path, sizeof path);
+  sim_path_resolve(name, NULL, req->assets_dir, "soils", path, sizeof path);
   if (access(path, F_OK) != 0) {
-    size_t n = strlen(name);
-    if (!strchr(name, '/') && !(n > 5 && strcmp(name + n - 5, ".json") == 0)) {
+    if (sim_path_is_name(name)) {
       char list[700];
       list_soils(req->assets_dir, list, sizeof list);
       snprintf(err, err_size, "%s: unknown soil (no file %s): expected one of %s (the soils in "

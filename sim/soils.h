@@ -14,7 +14,4 @@ struct SimSoilSet {
   int patch_soil[SIM_MAX_PATCHES];    /* soil index of each of the scenario's patches */
 };
 
-/* resolves a soil name to its file path into buf */
-const char *sim_soil_path(const char *assets_dir, const char *name, char *buf, size_t size);
-
 #endif
