@@ -359,6 +359,54 @@ int sim_json_param(SimJsonCtx *c, SimParams *p, const cJSON *it, const char *pat
   return 0;
 }
 
+int sim_json_parameters(SimJsonCtx *c, SimParams *p, const cJSON *root, int required,
+                        const char *reserved, const char *reserved_why) {
+  const cJSON *pars = cJSON_GetObjectItemCaseSensitive(root, "parameters");
+  if (!pars) {
+    if (required)
+      return sim_json_fail(c, "$.parameters", "missing required field: expected an object of numbers");
+    return 0;
+  }
+  if (sim_json_expect_object(c, pars, "$.parameters")) return -1;
+  for (const cJSON *it = pars->child; it; it = it->next) {
+    char pp[128];
+    sim_json_path_key(pp, sizeof pp, "$.parameters", it->string);
+    if (reserved && strcmp(it->string, reserved) == 0)
+      return sim_json_fail(c, pp, "\"%s\" is reserved: %s", reserved, reserved_why);
+    if (sim_json_param(c, p, it, pp, 1)) return -1;
+  }
+  return 0;
+}
+
+int sim_json_derived(SimJsonCtx *c, SimParams *p, const cJSON *root, int numbers) {
+  char where[600], perr[1024];
+  const cJSON *der = cJSON_GetObjectItemCaseSensitive(root, "derived");
+  if (!der) return 0;
+  if (sim_json_expect_object(c, der, "$.derived")) return -1;
+  for (const cJSON *it = der->child; it; it = it->next) {
+    char pp[128];
+    sim_json_path_key(pp, sizeof pp, "$.derived", it->string);
+    snprintf(where, sizeof where, "%s: %s", c->file, pp);
+    int rc;
+    if (cJSON_IsString(it)) {
+      rc = sim_params_add_expr(p, it->string, it->valuestring, where, perr, sizeof perr);
+    } else if (numbers && cJSON_IsNumber(it)) {
+      rc = sim_params_add_value(p, it->string, it->valuedouble, 0, where, perr, sizeof perr);
+    } else {
+      char d[96];
+      sim_json_describe(it, d, sizeof d);
+      return sim_json_fail(c, pp, "value %s: expected an expression string%s", d,
+                           numbers ? " or a number" : "");
+    }
+    if (rc) {
+      c->failed = 1;
+      snprintf(c->err, c->err_size, "%s", perr);
+      return -1;
+    }
+  }
+  return 0;
+}
+
 /* how often `name` appears as a whole identifier in the string values under v (descriptions
  * aside) */
 static int count_uses(const cJSON *v, const char *name) {

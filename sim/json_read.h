@@ -61,6 +61,14 @@ int sim_json_bool(SimJsonCtx *c, const cJSON *obj, const char *key, const char *
  * "integer": true, "unit": "m", "description": "..."} (all but value optional) whose bounds
  * every value, the file's and each --set, must keep. adds it to p. */
 int sim_json_param(SimJsonCtx *c, SimParams *p, const cJSON *it, const char *path, int settable);
+/* a file's "parameters" block: an object of entries (sim_json_param), each settable; missing,
+ * an error when required. A name equal to `reserved` (NULL: none) is refused, the message
+ * ending in reserved_why. */
+int sim_json_parameters(SimJsonCtx *c, SimParams *p, const cJSON *root, int required,
+                        const char *reserved, const char *reserved_why);
+/* a file's "derived" block, if any: an object of expression strings, and of plain numbers
+ * when `numbers` */
+int sim_json_derived(SimJsonCtx *c, SimParams *p, const cJSON *root, int numbers);
 /* after a load failed on an unknown name X (sim_params_last_unknown): when the file declares a
  * parameter Y a misspelling away that nothing uses while two or more fields use X, the error
  * is put at Y's key instead. returns 1 when it did. */

@@ -549,44 +549,13 @@ static int compile_table(Compile *cc, const cJSON *root) {
   if (sim_json_string(c, root, "family", "$", 1, NULL, r->family, sizeof r->family)) return -1;
   t->params = sim_params_create();
   if (!t->params) return sim_json_fail(c, "$", "out of memory");
+  if (sim_json_parameters(c, t->params, root, 1, "total_mass", "it is the sum of the parts"))
+    return -1;
   char where[600], perr[1024];
-  const cJSON *pars = cJSON_GetObjectItemCaseSensitive(root, "parameters");
-  if (!pars) return sim_json_fail(c, "$.parameters", "missing required field: expected an object of numbers");
-  if (sim_json_expect_object(c, pars, "$.parameters")) return -1;
-  for (const cJSON *it = pars->child; it; it = it->next) {
-    char pp[128];
-    sim_json_path_key(pp, sizeof pp, "$.parameters", it->string);
-    if (strcmp(it->string, "total_mass") == 0)
-      return sim_json_fail(c, pp, "\"total_mass\" is reserved: it is the sum of the parts");
-    if (sim_json_param(c, t->params, it, pp, 1)) return -1;
-  }
   snprintf(where, sizeof where, "%s: (built-in)", c->file);
   if (sim_params_add_value(t->params, "total_mass", 0.0, 0, where, perr, sizeof perr))
     return sim_json_fail(c, "$", "%s", perr);
-  const cJSON *der = cJSON_GetObjectItemCaseSensitive(root, "derived");
-  if (der) {
-    if (sim_json_expect_object(c, der, "$.derived")) return -1;
-    for (const cJSON *it = der->child; it; it = it->next) {
-      char pp[128];
-      sim_json_path_key(pp, sizeof pp, "$.derived", it->string);
-      snprintf(where, sizeof where, "%s: %s", c->file, pp);
-      int rc;
-      if (cJSON_IsString(it))
-        rc = sim_params_add_expr(t->params, it->string, it->valuestring, where, perr, sizeof perr);
-      else if (cJSON_IsNumber(it))
-        rc = sim_params_add_value(t->params, it->string, it->valuedouble, 0, where, perr, sizeof perr);
-      else {
-        char d[96];
-        sim_json_describe(it, d, sizeof d);
-        return sim_json_fail(c, pp, "value %s: expected an expression string or a number", d);
-      }
-      if (rc) {
-        c->failed = 1;
-        snprintf(c->err, c->err_size, "%s", perr);
-        return -1;
-      }
-    }
-  }
+  if (sim_json_derived(c, t->params, root, 1)) return -1;
   t->total_mass = sim_params_index(t->params, "total_mass");
   int n = sim_params_count(t->params);
   t->settable = malloc((size_t)(n > 0 ? n : 1) * sizeof *t->settable);

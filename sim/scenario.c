@@ -84,39 +84,6 @@ static int read_gravity(SimJsonCtx *c, const SimParams *p, const cJSON *root, do
   return 0;
 }
 
-static int add_params(SimJsonCtx *c, SimParams *p, const cJSON *root) {
-  char where[600], perr[1024];
-  const cJSON *pars = cJSON_GetObjectItemCaseSensitive(root, "parameters");
-  if (pars) {
-    if (sim_json_expect_object(c, pars, "$.parameters")) return -1;
-    for (const cJSON *it = pars->child; it; it = it->next) {
-      char pp[128];
-      if (sim_json_param(c, p, it, sim_json_path_key(pp, sizeof pp, "$.parameters", it->string), 1))
-        return -1;
-    }
-  }
-  const cJSON *der = cJSON_GetObjectItemCaseSensitive(root, "derived");
-  if (der) {
-    if (sim_json_expect_object(c, der, "$.derived")) return -1;
-    for (const cJSON *it = der->child; it; it = it->next) {
-      char pp[128];
-      sim_json_path_key(pp, sizeof pp, "$.derived", it->string);
-      snprintf(where, sizeof where, "%s: %s", c->file, pp);
-      if (!cJSON_IsString(it)) {
-        char d[96];
-        sim_json_describe(it, d, sizeof d);
-        return sim_json_fail(c, pp, "value %s: expected an expression string", d);
-      }
-      if (sim_params_add_expr(p, it->string, it->valuestring, where, perr, sizeof perr)) {
-        c->failed = 1;
-        snprintf(c->err, c->err_size, "%s", perr);
-        return -1;
-      }
-    }
-  }
-  return 0;
-}
-
 static int is_name(const char *s) {
   if (!*s) return 0;
   for (; *s; s++)
@@ -336,7 +303,7 @@ static int load_scenario(SimJsonCtx *c, const cJSON *root, const SimOverride *ov
   s->params = p;
   if (sim_json_string(c, root, "name", "$", 1, NULL, s->name, sizeof s->name)) return -1;
   if (sim_json_string(c, root, "rover", "$", 1, NULL, s->rover, sizeof s->rover)) return -1;
-  if (add_params(c, p, root)) return -1;
+  if (sim_json_parameters(c, p, root, 0, NULL, NULL) || sim_json_derived(c, p, root, 0)) return -1;
   for (int i = 0; i < novr; i++) {
     int rc = sim_params_set(p, ovr[i].name, ovr[i].value);
     if (rc == -3) {
