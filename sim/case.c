@@ -49,17 +49,23 @@ int sim_case_load(const SimCaseDef *d, SimCase *c, char *err, size_t err_size) {
   if (d->novr < 0 || d->novr > SIM_CASE_MAX_OVERRIDES) {
     snprintf(err, err_size, "%d parameter overrides: expected at most %d", d->novr,
              SIM_CASE_MAX_OVERRIDES);
+    c->status = SIM_EBADINPUT;
     return -1;
   }
   if (!d->scenario ||
       sim_path_resolve(d->scenario, NULL, d->assets_dir, "scenarios", spath, sizeof spath) < 0) {
     snprintf(err, err_size, "unknown scenario \"%s\": expected a file in %s/scenarios or a path "
              "to a scenario file", d->scenario ? d->scenario : "", d->assets_dir);
+    c->status = SIM_EBADINPUT;
     return -1;
   }
-  SimScenario *sc = sim_scenario_load_variant(spath, d->variant, d->ovr, d->novr, c->used, err,
-                                              err_size);
-  if (!sc) return -1;
+  SimStatus st = SIM_OK;
+  SimScenario *sc = sim_scenario_load_variant(spath, d->variant, d->ovr, d->novr, c->used, &st,
+                                              err, err_size);
+  if (!sc) {
+    c->status = st;
+    return -1;
+  }
   c->scenario = sc;
   if (d->duration_s > 0) sc->duration_s = d->duration_s;
   if (d->speed_m_s >= 0) sc->speed_m_s = d->speed_m_s;
@@ -100,14 +106,15 @@ int sim_case_load(const SimCaseDef *d, SimCase *c, char *err, size_t err_size) {
       use = dirs;
     }
     SimSoilRequest req = {d->assets_dir, use, NULL, sc->model, 0, d->ovr, d->novr, c->used};
-    c->soils = sim_soils_load(sc, &req, err, err_size);
+    c->soils = sim_soils_load_status(sc, &req, &st, err, err_size);
     if (!c->soils) goto fail;
   }
   /* the rover takes the overrides nobody else did */
   for (int i = 0; i < d->novr; i++)
     if (!c->used[i]) c->rover_ovr[c->nrover_ovr++] = d->ovr[i];
   if (d->no_rover) return 0;
-  c->rover = sim_rover_load(c->rover_path, c->rover_ovr, c->nrover_ovr, err, err_size);
+  c->rover = sim_rover_load_status(c->rover_path, c->rover_ovr, c->nrover_ovr, &st, err,
+                                   err_size);
   if (!c->rover) {
     sim_case_explain_override(d, sc, c->soils, c->rover_path, c->rover_ovr, c->nrover_ovr, err,
                               err_size);
@@ -117,6 +124,7 @@ int sim_case_load(const SimCaseDef *d, SimCase *c, char *err, size_t err_size) {
   return 0;
 fail:
   sim_case_free(c);
+  c->status = st != SIM_OK ? st : SIM_EBADINPUT;
   return -1;
 }
 

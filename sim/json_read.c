@@ -9,14 +9,29 @@
 #include <stdlib.h>
 #include <string.h>
 
-int sim_json_fail(SimJsonCtx *c, const char *path, const char *fmt, ...) {
+#include "sim.h"
+
+static int vfail(SimJsonCtx *c, int status, const char *path, const char *fmt, va_list ap) {
   if (c->failed) return -1;
-  c->failed = 1;
+  c->failed = status;
   int k = snprintf(c->err, c->err_size, "%s: %s: ", c->file, path);
   if (k < 0 || (size_t)k >= c->err_size) return -1;
+  vsnprintf(c->err + k, c->err_size - (size_t)k, fmt, ap);
+  return -1;
+}
+
+int sim_json_fail(SimJsonCtx *c, const char *path, const char *fmt, ...) {
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(c->err + k, c->err_size - (size_t)k, fmt, ap);
+  vfail(c, SIM_EBADINPUT, path, fmt, ap);
+  va_end(ap);
+  return -1;
+}
+
+int sim_json_fail_as(SimJsonCtx *c, int status, const char *path, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vfail(c, status, path, fmt, ap);
   va_end(ap);
   return -1;
 }
@@ -63,8 +78,8 @@ cJSON *sim_json_parse_text(SimJsonCtx *c, const char *text, size_t len) {
 cJSON *sim_json_load_file(SimJsonCtx *c, const char *path) {
   FILE *f = fopen(path, "rb");
   if (!f) {
-    sim_json_fail(c, "$", "cannot open the file (%s): expected a readable JSON file",
-                  strerror(errno));
+    sim_json_fail_as(c, SIM_EIO, "$", "cannot open the file (%s): expected a readable JSON file",
+                     strerror(errno));
     return NULL;
   }
   char *buf = NULL;
@@ -76,7 +91,7 @@ cJSON *sim_json_load_file(SimJsonCtx *c, const char *path) {
       if (!nb) {
         free(buf);
         fclose(f);
-        sim_json_fail(c, "$", "out of memory reading the file");
+        sim_json_fail_as(c, SIM_ENOMEM, "$", "out of memory reading the file");
         return NULL;
       }
       buf = nb;
@@ -89,8 +104,8 @@ cJSON *sim_json_load_file(SimJsonCtx *c, const char *path) {
   fclose(f);
   if (bad) {
     free(buf);
-    sim_json_fail(c, "$", "read error (%s): expected a readable JSON file",
-                  why == EISDIR ? "it is a directory" : strerror(why));
+    sim_json_fail_as(c, SIM_EIO, "$", "read error (%s): expected a readable JSON file",
+                     why == EISDIR ? "it is a directory" : strerror(why));
     return NULL;
   }
   buf[len] = 0;

@@ -11,7 +11,7 @@ typedef struct SimJsonCtx {
   const char *file;  /* file name used in messages */
   char *err;         /* message buffer (first error wins) */
   size_t err_size;
-  int failed;        /* set on the first error */
+  int failed;        /* the first error's SimStatus (SIM_EBADINPUT unless said otherwise) */
 } SimJsonCtx;
 
 /* what a number must satisfy */
@@ -34,6 +34,10 @@ cJSON *sim_json_parse_text(SimJsonCtx *c, const char *text, size_t len);
 /* formats an error once: "<file>: <path>: <message>". returns -1. */
 int sim_json_fail(SimJsonCtx *c, const char *path, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+
+/* the same for a failure of another kind (SimStatus): out of memory, a file not read */
+int sim_json_fail_as(SimJsonCtx *c, int status, const char *path, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
 
 /* rejects keys of obj not in the NULL-terminated list `allowed`. obj must be an object. */
 int sim_json_check_keys(SimJsonCtx *c, const cJSON *obj, const char *path,

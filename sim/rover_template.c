@@ -72,6 +72,7 @@ struct SimRoverTemplate {
   int fail_stage;       /* FAIL_* */
   int fail_explained;   /* the message names a misspelt key: no --set list after it */
   char fail[4096];
+  int fail_status;      /* its SimStatus */
   int nsettable;
   int *settable;        /* table indices of the parameters, in file order */
 };
@@ -114,7 +115,7 @@ static void free_slot(TplSlot *s) {
   free(s->desc);
 }
 
-static int oom(Compile *cc) { return sim_json_fail(&cc->c, "$", "out of memory"); }
+static int oom(Compile *cc) { return sim_json_fail_as(&cc->c, SIM_ENOMEM, "$", "out of memory"); }
 
 /* one number-or-expression item at a full path (as json_read's read_item reads it) */
 static int slot_item(Compile *cc, const cJSON *v, const char *path, SimJsonRange range,
@@ -548,7 +549,7 @@ static int compile_table(Compile *cc, const cJSON *root) {
   if (sim_json_check_keys(c, root, "$", k_rover_keys)) return -1;
   if (sim_json_string(c, root, "family", "$", 1, NULL, r->family, sizeof r->family)) return -1;
   t->params = sim_params_create();
-  if (!t->params) return sim_json_fail(c, "$", "out of memory");
+  if (!t->params) return sim_json_fail_as(c, SIM_ENOMEM, "$", "out of memory");
   if (sim_json_parameters(c, t->params, root, 1, "total_mass", "it is the sum of the parts"))
     return -1;
   char where[600], perr[1024];
@@ -559,7 +560,7 @@ static int compile_table(Compile *cc, const cJSON *root) {
   t->total_mass = sim_params_index(t->params, "total_mass");
   int n = sim_params_count(t->params);
   t->settable = malloc((size_t)(n > 0 ? n : 1) * sizeof *t->settable);
-  if (!t->settable) return sim_json_fail(c, "$", "out of memory");
+  if (!t->settable) return sim_json_fail_as(c, SIM_ENOMEM, "$", "out of memory");
   for (int i = 0; i < n; i++)
     if (sim_params_is_settable(t->params, i)) t->settable[t->nsettable++] = i;
   return 0;
@@ -570,7 +571,7 @@ static void compile_model(Compile *cc, const cJSON *root) {
   SimRoverTemplate *t = cc->t;
   SimJsonCtx *c = &cc->c;
   if (sim_params_plan(t->params, t->total_mass, &t->plan)) {
-    sim_json_fail(c, "$", "out of memory");
+    sim_json_fail_as(c, SIM_ENOMEM, "$", "out of memory");
     t->fail_stage = FAIL_PLAN;
     t->plan.fail_at = 0;
     return;
@@ -597,6 +598,7 @@ static void compile_model(Compile *cc, const cJSON *root) {
     }
   }
   if (t->fail_stage && sim_json_misspelt_key(c, root, t->params)) t->fail_explained = 1;
+  if (t->fail_stage) t->fail_status = c->failed;
 }
 
 /* ---- building: the compiled form and a vector of values to a rover ----------------------- */
@@ -616,7 +618,7 @@ typedef struct Build {
 static int deferred(Build *b) {
   if (!b->c.failed) {
     b->kept = 1;
-    b->c.failed = 1;
+    b->c.failed = b->t->fail_status ? b->t->fail_status : SIM_EBADINPUT;
     snprintf(b->c.err, b->c.err_size, "%s", b->t->fail);
   }
   return -1;
@@ -942,7 +944,7 @@ static int build_rover(Build *b, const SimOverride *ovr, int novr) {
   }
   for (int i = 0; i < n; i++) sim_params_set_value_at(r->params, i, b->v[i]);
   if (fabs(r->mass_kg - m_guess) > 1e-6 * r->mass_kg)
-    return sim_json_fail(&b->c, "$", "the mass model does not converge (total_mass %g vs %g kg after 50 passes): expected part masses that grow slower than the total", r->mass_kg, m_guess);
+    return sim_json_fail_as(&b->c, SIM_ENOCONVERGE, "$", "the mass model does not converge (total_mass %g vs %g kg after 50 passes): expected part masses that grow slower than the total", r->mass_kg, m_guess);
   if (t->fail_stage == FAIL_POST) return deferred(b);
   /* magnitudes a rigid-body solver can carry: finite, and within a planetary rover's range */
   if (!(r->mass_kg < 1e6))
@@ -970,8 +972,12 @@ static void add_overrides_note(int explained, char *err, size_t err_size,
                           ovr[i].name, ovr[i].value, i == novr - 1 ? ")" : "");
 }
 
-SimRover *sim_rover_template_build(const SimRoverTemplate *t, const SimOverride *ovr, int novr,
-                                   char *err, size_t err_size) {
+SimRover *sim_rover_template_build_status(const SimRoverTemplate *t, const SimOverride *ovr,
+                                          int novr, SimStatus *status, char *err,
+                                          size_t err_size) {
+  SimStatus st_none;
+  if (!status) status = &st_none;
+  *status = SIM_OK;
   SimRover *r = malloc(sizeof *r);
   int n = sim_params_count(t->params);
   double *v = malloc((size_t)(n > 0 ? n : 1) * sizeof *v);
@@ -981,15 +987,18 @@ SimRover *sim_rover_template_build(const SimRoverTemplate *t, const SimOverride 
     free(v);
     free(sv);
     snprintf(err, err_size, "%s: out of memory", t->file);
+    *status = SIM_ENOMEM;
     return NULL;
   }
   memcpy(r, t->skel, sizeof *r);
   r->params = sim_params_clone_values(t->params);
   Build b = {t, r, {t->file, err, err_size, 0}, v, sv, 0, 0, 0};
-  int rc = r->params ? build_rover(&b, ovr, novr) : sim_json_fail(&b.c, "$", "out of memory");
+  int rc = r->params ? build_rover(&b, ovr, novr)
+                     : sim_json_fail_as(&b.c, SIM_ENOMEM, "$", "out of memory");
   free(v);
   free(sv);
   if (rc) {
+    *status = b.c.failed ? (SimStatus)b.c.failed : SIM_EBADINPUT;
     add_overrides_note(b.kept && t->fail_explained, err, err_size, ovr, novr);
     sim_rover_free(r);
     return NULL;
@@ -997,12 +1006,19 @@ SimRover *sim_rover_template_build(const SimRoverTemplate *t, const SimOverride 
   return r;
 }
 
-SimRover *sim_rover_template_build_values(const SimRoverTemplate *t, const double *values,
-                                          char *err, size_t err_size) {
+SimRover *sim_rover_template_build(const SimRoverTemplate *t, const SimOverride *ovr, int novr,
+                                   char *err, size_t err_size) {
+  return sim_rover_template_build_status(t, ovr, novr, NULL, err, err_size);
+}
+
+SimRover *sim_rover_template_build_values_status(const SimRoverTemplate *t, const double *values,
+                                                 SimStatus *status, char *err,
+                                                 size_t err_size) {
   /* the values that differ from the file's, as overrides: the same checks and messages */
   SimOverride *ovr = malloc((size_t)(t->nsettable > 0 ? t->nsettable : 1) * sizeof *ovr);
   if (!ovr) {
     snprintf(err, err_size, "%s: out of memory", t->file);
+    if (status) *status = SIM_ENOMEM;
     return NULL;
   }
   int novr = 0;
@@ -1014,9 +1030,14 @@ SimRover *sim_rover_template_build_values(const SimRoverTemplate *t, const doubl
     ovr[novr].value = values[i];
     novr++;
   }
-  SimRover *r = sim_rover_template_build(t, ovr, novr, err, err_size);
+  SimRover *r = sim_rover_template_build_status(t, ovr, novr, status, err, err_size);
   free(ovr);
   return r;
+}
+
+SimRover *sim_rover_template_build_values(const SimRoverTemplate *t, const double *values,
+                                          char *err, size_t err_size) {
+  return sim_rover_template_build_values_status(t, values, NULL, err, err_size);
 }
 
 int sim_rover_template_param_count(const SimRoverTemplate *t) { return t->nsettable; }
@@ -1055,14 +1076,15 @@ void sim_rover_template_free(SimRoverTemplate *t) {
 /* compiles a parsed file. NULL with err when the file fails before any override could matter
  * (*had_table says whether its parameter table was made: a --set list is then added to the
  * message, as for any later failure). Otherwise the template, which may hold a kept mistake. */
-static SimRoverTemplate *compile_root(const char *name, const cJSON *root, char *err,
-                                      size_t err_size, int *had_table) {
+static SimRoverTemplate *compile_root(const char *name, const cJSON *root, SimStatus *status,
+                                      char *err, size_t err_size, int *had_table) {
   *had_table = 0;
   SimRoverTemplate *t = calloc(1, sizeof *t);
   SimRover *skel = t ? calloc(1, sizeof *skel) : NULL;
   if (!skel) {
     free(t);
     snprintf(err, err_size, "%s: out of memory", name);
+    *status = SIM_ENOMEM;
     return NULL;
   }
   t->skel = skel;
@@ -1072,6 +1094,7 @@ static SimRoverTemplate *compile_root(const char *name, const cJSON *root, char 
   if (compile_table(&cc, root)) {
     *had_table = t->params != NULL;
     snprintf(err, err_size, "%s", t->fail);
+    *status = cc.c.failed ? (SimStatus)cc.c.failed : SIM_EBADINPUT;
     sim_rover_template_free(t);
     return NULL;
   }
@@ -1080,56 +1103,80 @@ static SimRoverTemplate *compile_root(const char *name, const cJSON *root, char 
 }
 
 static SimRoverTemplate *compile_text(const char *name, const char *text, size_t len, int file,
-                                      char *err, size_t err_size, int *had_table) {
+                                      SimStatus *status, char *err, size_t err_size,
+                                      int *had_table) {
   SimJsonCtx c = {name, err, err_size, 0};
   *had_table = 0;
+  *status = SIM_OK;
   cJSON *root = file ? sim_json_load_file(&c, name) : sim_json_parse_text(&c, text, len);
-  if (!root) return NULL;
-  SimRoverTemplate *t = compile_root(name, root, err, err_size, had_table);
+  if (!root) {
+    *status = c.failed ? (SimStatus)c.failed : SIM_EBADINPUT;
+    return NULL;
+  }
+  SimRoverTemplate *t = compile_root(name, root, status, err, err_size, had_table);
   cJSON_Delete(root);
   return t;
 }
 
 /* a template must build: a kept mistake fails it */
-static SimRoverTemplate *checked(SimRoverTemplate *t, char *err, size_t err_size) {
+static SimRoverTemplate *checked(SimRoverTemplate *t, SimStatus *status, char *err,
+                                 size_t err_size) {
   if (t && t->fail_stage) {
     snprintf(err, err_size, "%s", t->fail);
+    *status = t->fail_status ? (SimStatus)t->fail_status : SIM_EBADINPUT;
     sim_rover_template_free(t);
     return NULL;
   }
   return t;
 }
 
-SimRoverTemplate *sim_rover_template_load(const char *path, char *err, size_t err_size) {
+SimRoverTemplate *sim_rover_template_load_status(const char *path, SimStatus *status, char *err,
+                                                 size_t err_size) {
   int had;
-  return checked(compile_text(path, NULL, 0, 1, err, err_size, &had), err, err_size);
+  SimStatus st_none;
+  if (!status) status = &st_none;
+  return checked(compile_text(path, NULL, 0, 1, status, err, err_size, &had), status, err,
+                 err_size);
+}
+
+SimRoverTemplate *sim_rover_template_load(const char *path, char *err, size_t err_size) {
+  return sim_rover_template_load_status(path, NULL, err, err_size);
 }
 
 SimRoverTemplate *sim_rover_template_load_text(const char *name, const char *text, size_t len,
                                                char *err, size_t err_size) {
   int had;
-  return checked(compile_text(name, text, len, 0, err, err_size, &had), err, err_size);
+  SimStatus st;
+  return checked(compile_text(name, text, len, 0, &st, err, err_size, &had), &st, err, err_size);
 }
 
 static SimRover *load_and_build(const char *name, const char *text, size_t len, int file,
-                                const SimOverride *ovr, int novr, char *err, size_t err_size) {
+                                const SimOverride *ovr, int novr, SimStatus *status, char *err,
+                                size_t err_size) {
   int had_table;
-  SimRoverTemplate *t = compile_text(name, text, len, file, err, err_size, &had_table);
+  SimStatus st_none;
+  if (!status) status = &st_none;
+  SimRoverTemplate *t = compile_text(name, text, len, file, status, err, err_size, &had_table);
   if (!t) {
     if (had_table) add_overrides_note(0, err, err_size, ovr, novr);
     return NULL;
   }
-  SimRover *r = sim_rover_template_build(t, ovr, novr, err, err_size);
+  SimRover *r = sim_rover_template_build_status(t, ovr, novr, status, err, err_size);
   sim_rover_template_free(t);
   return r;
 }
 
+SimRover *sim_rover_load_status(const char *path, const SimOverride *ovr, int novr,
+                                SimStatus *status, char *err, size_t err_size) {
+  return load_and_build(path, NULL, 0, 1, ovr, novr, status, err, err_size);
+}
+
 SimRover *sim_rover_load(const char *path, const SimOverride *ovr, int novr, char *err,
                          size_t err_size) {
-  return load_and_build(path, NULL, 0, 1, ovr, novr, err, err_size);
+  return load_and_build(path, NULL, 0, 1, ovr, novr, NULL, err, err_size);
 }
 
 SimRover *sim_rover_load_text(const char *name, const char *text, size_t len,
                               const SimOverride *ovr, int novr, char *err, size_t err_size) {
-  return load_and_build(name, text, len, 0, ovr, novr, err, err_size);
+  return load_and_build(name, text, len, 0, ovr, novr, NULL, err, err_size);
 }

@@ -299,7 +299,7 @@ static int load_scenario(SimJsonCtx *c, const cJSON *root, const SimOverride *ov
                          int *used, SimScenario *s) {
   if (sim_json_check_keys(c, root, "$", k_keys)) return -1;
   SimParams *p = sim_params_create();
-  if (!p) return sim_json_fail(c, "$", "out of memory");
+  if (!p) return sim_json_fail_as(c, SIM_ENOMEM, "$", "out of memory");
   s->params = p;
   if (sim_json_string(c, root, "name", "$", 1, NULL, s->name, sizeof s->name)) return -1;
   if (sim_json_string(c, root, "rover", "$", 1, NULL, s->rover, sizeof s->rover)) return -1;
@@ -449,12 +449,19 @@ static int load_scenario(SimJsonCtx *c, const cJSON *root, const SimOverride *ov
 }
 
 static SimScenario *finish(SimJsonCtx *c, cJSON *root, const char *name, const SimOverride *ovr,
-                           int novr, int *used) {
-  if (!root) return NULL;
+                           int novr, int *used, SimStatus *status) {
+  SimStatus st_none;
+  if (!status) status = &st_none;
+  *status = SIM_OK;
+  if (!root) {
+    *status = c->failed ? (SimStatus)c->failed : SIM_EBADINPUT;
+    return NULL;
+  }
   SimScenario *s = calloc(1, sizeof *s);
   if (!s) {
     cJSON_Delete(root);
     snprintf(c->err, c->err_size, "%s: out of memory", name);
+    *status = SIM_ENOMEM;
     return NULL;
   }
   snprintf(s->file, sizeof s->file, "%s", name);
@@ -462,23 +469,30 @@ static SimScenario *finish(SimJsonCtx *c, cJSON *root, const char *name, const S
   if (rc && s->params) sim_json_misspelt_key(c, root, s->params);
   cJSON_Delete(root);
   if (rc) {
+    *status = c->failed ? (SimStatus)c->failed : SIM_EBADINPUT;
     sim_scenario_free(s);
     return NULL;
   }
   return s;
 }
 
+SimScenario *sim_scenario_load_status(const char *path, const SimOverride *ovr, int novr,
+                                      int *used, SimStatus *status, char *err,
+                                      size_t err_size) {
+  SimJsonCtx c = {path, err, err_size, 0};
+  return finish(&c, sim_json_load_file(&c, path), path, ovr, novr, used, status);
+}
+
 SimScenario *sim_scenario_load(const char *path, const SimOverride *ovr, int novr, int *used,
                                char *err, size_t err_size) {
-  SimJsonCtx c = {path, err, err_size, 0};
-  return finish(&c, sim_json_load_file(&c, path), path, ovr, novr, used);
+  return sim_scenario_load_status(path, ovr, novr, used, NULL, err, err_size);
 }
 
 SimScenario *sim_scenario_load_text(const char *name, const char *text, size_t len,
                                     const SimOverride *ovr, int novr, int *used, char *err,
                                     size_t err_size) {
   SimJsonCtx c = {name, err, err_size, 0};
-  return finish(&c, sim_json_parse_text(&c, text, len), name, ovr, novr, used);
+  return finish(&c, sim_json_parse_text(&c, text, len), name, ovr, novr, used, NULL);
 }
 
 void sim_scenario_free(SimScenario *s) {
@@ -528,11 +542,15 @@ int sim_scenario_variant_text(const SimScenario *s, int k, char *buf, size_t siz
 }
 
 SimScenario *sim_scenario_load_variant(const char *path, int k, const SimOverride *ovr, int novr,
-                                       int *used, char *err, size_t err_size) {
-  SimScenario *s = sim_scenario_load(path, ovr, novr, used, err, err_size);
+                                       int *used, SimStatus *status, char *err,
+                                       size_t err_size) {
+  SimStatus st_none;
+  if (!status) status = &st_none;
+  SimScenario *s = sim_scenario_load_status(path, ovr, novr, used, status, err, err_size);
   if (!s || k == 0) return s;
   int n = sim_scenario_variant_count(s);
   if (k < 1 || k > n) {
+    *status = SIM_EBADINPUT;
     snprintf(err, err_size, "%s: --variant %d: expected 1 to %d (roverlab scenarios %s lists "
              "them)", path, k, n, path);
     sim_scenario_free(s);
@@ -558,7 +576,7 @@ SimScenario *sim_scenario_load_variant(const char *path, int k, const SimOverrid
   for (int i = 0; i < novr && na < (int)(sizeof all / sizeof all[0]); i++) all[na++] = ovr[i];
   int used_all[SIM_MAX_VARIANT_AXES + 64] = {0};
   sim_scenario_free(s);
-  s = sim_scenario_load(path, all, na, used_all, err, err_size);
+  s = sim_scenario_load_status(path, all, na, used_all, status, err, err_size);
   if (!s) return NULL;
   for (int i = 0; used && i < novr; i++) used[i] = used_all[nv + i];
   if (soil[0]) {

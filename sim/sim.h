@@ -50,6 +50,19 @@ typedef struct SimOverride {
 /* parses "name=value" into o; returns 0, or -1 with err filled. */
 int sim_override_parse(const char *text, SimOverride *o, char *err, size_t err_size);
 
+/* ---- status --------------------------------------------------------------------------- */
+/* why a load failed, beside its message. The loaders keep their "NULL / -1 with err" form;
+ * their *_status forms (and SimCase.status) also say which kind of failure it was. */
+typedef enum SimStatus {
+  SIM_OK = 0,
+  SIM_EBADINPUT = 1,  /* a file or value is not valid: err names it and what was expected */
+  SIM_ENOCONVERGE,    /* no solution was found (the rover's mass fixed point) */
+  SIM_ENOMEM,         /* out of memory */
+  SIM_EIO             /* a file could not be opened or read */
+} SimStatus;
+/* "ok", "bad input", "no convergence", "out of memory", "i/o error"; NULL otherwise */
+const char *sim_status_name(SimStatus s);
+
 /* ---- file names ----------------------------------------------------------------------- */
 /* 1 when s names an asset (no '/', not ending in ".json"), 0 when it is a path */
 int sim_path_is_name(const char *s);
@@ -72,6 +85,9 @@ SimRover *sim_rover_load(const char *path, const SimOverride *ovr, int novr, cha
 /* the same from text in memory; `name` stands for the file in messages. */
 SimRover *sim_rover_load_text(const char *name, const char *text, size_t len,
                               const SimOverride *ovr, int novr, char *err, size_t err_size);
+/* sim_rover_load that also says why it failed (status may be NULL; SIM_OK on success) */
+SimRover *sim_rover_load_status(const char *path, const SimOverride *ovr, int novr,
+                                SimStatus *status, char *err, size_t err_size);
 void sim_rover_free(SimRover *r);
 
 const char *sim_rover_family(const SimRover *r);
@@ -108,11 +124,19 @@ typedef struct SimRoverTemplate SimRoverTemplate;
 SimRoverTemplate *sim_rover_template_load(const char *path, char *err, size_t err_size);
 SimRoverTemplate *sim_rover_template_load_text(const char *name, const char *text, size_t len,
                                                char *err, size_t err_size);
+/* sim_rover_template_load that also says why it failed (status may be NULL) */
+SimRoverTemplate *sim_rover_template_load_status(const char *path, SimStatus *status, char *err,
+                                                 size_t err_size);
 void sim_rover_template_free(SimRoverTemplate *t);
 /* a design from named values (--set semantics: unknown names, derived names and values out of
  * bounds are errors); NULL with err on failure */
 SimRover *sim_rover_template_build(const SimRoverTemplate *t, const SimOverride *ovr, int novr,
                                    char *err, size_t err_size);
+/* the same, saying why it failed (status may be NULL): SIM_ENOCONVERGE when the mass fixed
+ * point finds no total mass, SIM_EBADINPUT for values the file does not allow */
+SimRover *sim_rover_template_build_status(const SimRoverTemplate *t, const SimOverride *ovr,
+                                          int novr, SimStatus *status, char *err,
+                                          size_t err_size);
 /* the parameters by index 0..count-1, in the file's order: name, index of a name (-1 when
  * none), the file's value (NAN beyond the count) */
 int sim_rover_template_param_count(const SimRoverTemplate *t);
@@ -124,6 +148,9 @@ const char *sim_rover_template_family(const SimRoverTemplate *t);
  * differ from the file's are checked and reported as --set values would be */
 SimRover *sim_rover_template_build_values(const SimRoverTemplate *t, const double *values,
                                           char *err, size_t err_size);
+SimRover *sim_rover_template_build_values_status(const SimRoverTemplate *t, const double *values,
+                                                 SimStatus *status, char *err,
+                                                 size_t err_size);
 
 /* ---- scenario ------------------------------------------------------------------------- */
 typedef struct SimScenario {
@@ -206,6 +233,10 @@ SimScenario *sim_scenario_load(const char *path, const SimOverride *ovr, int nov
 SimScenario *sim_scenario_load_text(const char *name, const char *text, size_t len,
                                     const SimOverride *ovr, int novr, int *used, char *err,
                                     size_t err_size);
+/* sim_scenario_load that also says why it failed (status may be NULL; SIM_OK on success) */
+SimScenario *sim_scenario_load_status(const char *path, const SimOverride *ovr, int novr,
+                                      int *used, SimStatus *status, char *err,
+                                      size_t err_size);
 void sim_scenario_free(SimScenario *s);
 /* the scenario's own parameters (those --set can change), comma-separated into buf; returns
  * their number */
@@ -216,7 +247,8 @@ int sim_scenario_param_names(const SimScenario *s, char *buf, size_t size);
 int sim_scenario_variant_count(const SimScenario *s);
 int sim_scenario_variant_text(const SimScenario *s, int k, char *buf, size_t size);
 SimScenario *sim_scenario_load_variant(const char *path, int k, const SimOverride *ovr, int novr,
-                                       int *used, char *err, size_t err_size);
+                                       int *used, SimStatus *status, char *err,
+                                       size_t err_size);
 
 /* ---- run ------------------------------------------------------------------------------ */
 typedef enum SimOutcome {
@@ -254,6 +286,9 @@ typedef struct SimSoilRequest {
  * a bad soil file, an unknown or refused model, a model parameter out of its bounds. */
 SimSoilSet *sim_soils_load(const SimScenario *sc, const SimSoilRequest *req, char *err,
                            size_t err_size);
+/* the same, saying why it failed (status may be NULL; SIM_OK on success) */
+SimSoilSet *sim_soils_load_status(const SimScenario *sc, const SimSoilRequest *req,
+                                  SimStatus *status, char *err, size_t err_size);
 void sim_soils_free(SimSoilSet *set);
 /* the soil set's soils: how many, soil i's name, the name of the soil-contact model it uses,
  * and whether that model is rigid ground (Coulomb contact in the multibody step). NULL / -1
@@ -301,12 +336,13 @@ typedef struct SimCase {
   int used[SIM_CASE_MAX_OVERRIDES]; /* 1: def->ovr[i] went to the scenario or the soils */
   SimOverride rover_ovr[SIM_CASE_MAX_OVERRIDES]; /* the others, for the rover */
   int nrover_ovr;
+  SimStatus status;           /* SIM_OK, or why sim_case_load failed */
 } SimCase;
 
 /* loads and validates a case: every check of roverlab sim on its inputs (unknown scenario,
  * rover or parameter names with every name the case knows, a duration not beyond settling, a
  * step of at most 0.05 s, a speed beyond the motors' top speed). Returns 0, or -1 with err
- * filled and c cleared. */
+ * filled and c cleared but for c->status, which says what kind of failure it was. */
 int sim_case_load(const SimCaseDef *def, SimCase *c, char *err, size_t err_size);
 void sim_case_free(SimCase *c);
 /* the commanded speed against rover rv's motors: 0, or -1 with err naming where the speed

@@ -16,6 +16,9 @@ typedef struct SimSoil {
  * expected ..." (missing/unreadable file, malformed JSON, unknown keys, wrong types, missing
  * required values or sources, out-of-range values). */
 int sim_soil_load(const char *path, SimSoil *out, char *err, size_t err_size);
+/* the same, with the failure's SimStatus in *status (may be NULL; SIM_OK on success) */
+int sim_soil_load_status(const char *path, SimSoil *out, int *status, char *err,
+                         size_t err_size);
 /* the same from text in memory; `name` stands for the file in messages. */
 int sim_soil_load_text(const char *name, const char *text, size_t len, SimSoil *out, char *err,
                        size_t err_size);

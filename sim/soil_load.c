@@ -54,6 +54,7 @@
 #include <string.h>
 
 #include "json_read.h"
+#include "sim.h"
 #include "soil.h"
 
 #define DEG (M_PI / 180.0)
@@ -317,27 +318,34 @@ static int load_soil(SimJsonCtx *c, const cJSON *root, SimSoil *s) {
   return 0;
 }
 
-static int finish(SimJsonCtx *c, cJSON *root, const char *name, SimSoil *out) {
-  if (!root) return -1;
-  SimSoil s;
-  memset(&s, 0, sizeof s);
-  snprintf(s.file, sizeof s.file, "%s", name);
-  int rc = load_soil(c, root, &s);
-  cJSON_Delete(root);
-  if (rc) return -1;
-  *out = s;
-  return 0;
+static int finish(SimJsonCtx *c, cJSON *root, const char *name, SimSoil *out, int *status) {
+  int rc = -1;
+  if (root) {
+    SimSoil s;
+    memset(&s, 0, sizeof s);
+    snprintf(s.file, sizeof s.file, "%s", name);
+    rc = load_soil(c, root, &s);
+    cJSON_Delete(root);
+    if (!rc) *out = s;
+  }
+  if (status) *status = rc ? (c->failed ? c->failed : SIM_EBADINPUT) : SIM_OK;
+  return rc ? -1 : 0;
+}
+
+int sim_soil_load_status(const char *path, SimSoil *out, int *status, char *err,
+                         size_t err_size) {
+  SimJsonCtx c = {path, err, err_size, 0};
+  return finish(&c, sim_json_load_file(&c, path), path, out, status);
 }
 
 int sim_soil_load(const char *path, SimSoil *out, char *err, size_t err_size) {
-  SimJsonCtx c = {path, err, err_size, 0};
-  return finish(&c, sim_json_load_file(&c, path), path, out);
+  return sim_soil_load_status(path, out, NULL, err, err_size);
 }
 
 int sim_soil_load_text(const char *name, const char *text, size_t len, SimSoil *out, char *err,
                        size_t err_size) {
   SimJsonCtx c = {name, err, err_size, 0};
-  return finish(&c, sim_json_parse_text(&c, text, len), name, out);
+  return finish(&c, sim_json_parse_text(&c, text, len), name, out, NULL);
 }
 
 /* "soil <name>: --set <key>=<value>: expected ..." */

@@ -94,7 +94,7 @@ static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req
     }
     return -1;
   }
-  if (sim_soil_load(path, s, err, err_size)) return -1;
+  if (sim_soil_load_status(path, s, &set->status, err, err_size)) return -1;
   const char *model = s->model;
   if (req->model && *req->model && strcmp(s->model, "rigid") != 0) model = req->model;
   char merr[1536];
@@ -153,16 +153,21 @@ static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req
   return i;
 }
 
-SimSoilSet *sim_soils_load(const SimScenario *sc, const SimSoilRequest *req, char *err,
-                           size_t err_size) {
+SimSoilSet *sim_soils_load_status(const SimScenario *sc, const SimSoilRequest *req,
+                                  SimStatus *status, char *err, size_t err_size) {
+  SimStatus st_none;
+  if (!status) status = &st_none;
+  *status = SIM_OK;
   SimSoilSet *set = calloc(1, sizeof *set);
   if (!set) {
     snprintf(err, err_size, "out of memory");
+    *status = SIM_ENOMEM;
     return NULL;
   }
   const char *base = req->soil && *req->soil ? req->soil : (sc ? sc->soil : "");
   if (!*base) {
     snprintf(err, err_size, "no soil: expected a soil name (--soil) or a scenario with one");
+    *status = SIM_EBADINPUT;
     free(set);
     return NULL;
   }
@@ -184,8 +189,14 @@ SimSoilSet *sim_soils_load(const SimScenario *sc, const SimSoilRequest *req, cha
   }
   return set;
 fail:
+  *status = set->status ? (SimStatus)set->status : SIM_EBADINPUT;
   sim_soils_free(set);
   return NULL;
+}
+
+SimSoilSet *sim_soils_load(const SimScenario *sc, const SimSoilRequest *req, char *err,
+                           size_t err_size) {
+  return sim_soils_load_status(sc, req, NULL, err, err_size);
 }
 
 void sim_soils_free(SimSoilSet *set) {

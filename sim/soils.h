@@ -12,6 +12,7 @@ struct SimSoilSet {
   TerraModel model[TERRA_MAX_SOILS];  /* the plugin each soil uses */
   TerraSoilTable table;               /* what terra reads */
   int patch_soil[SIM_MAX_PATCHES];    /* soil index of each of the scenario's patches */
+  int status;                         /* while loading: the failure's SimStatus */
 };
 
 #endif

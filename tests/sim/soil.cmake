@@ -14,3 +14,8 @@ set_tests_properties(sim_soil_no_nan_60s PROPERTIES LABELS soil TIMEOUT 120)
 roverlab_test(test_case sim/test_case.c)
 add_dependencies(test_case rigid bekker_wong bekker_closed)
 add_test(NAME sim_case_assembly COMMAND test_case)
+
+# the loaders' status codes beside their messages
+roverlab_test(test_status sim/test_status.c)
+add_dependencies(test_status rigid bekker_wong bekker_closed)
+add_test(NAME sim_status_codes COMMAND test_status)
