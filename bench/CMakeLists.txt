@@ -2,7 +2,6 @@
 function(roverlab_bench name)
   add_executable(${name} ${name}.c)
   target_link_libraries(${name} PRIVATE roverlab_static)
-  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/sim)
   target_compile_definitions(${name} PRIVATE ROVERLAB_ASSETS_BUILD="${ROVERLAB_ASSETS_BUILD}"
     ROVERLAB_PLUGINS_BUILD="${ROVERLAB_PLUGINS_BUILD}")
   target_compile_options(${name} PRIVATE ${ROVERLAB_WARNINGS})

@@ -7,7 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "run_internal.h"
 #include "benchutil.h"
 #include "sim.h"
 
@@ -27,7 +26,7 @@ static void speed(const char *family, const char *scen, double duration) {
     const SimMetrics *m = sim_run_metrics(run);
     if (m->wall_time_s < best_wall) {
       best_wall = m->wall_time_s;
-      best_ode = run->ode_wall_s;
+      best_ode = m->ode_wall_s;
       steps = m->steps;
     }
     sim_run_free(run);

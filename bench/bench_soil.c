@@ -11,10 +11,8 @@
 #include <sys/resource.h>
 #include <time.h>
 
-#include "run_internal.h"
 #include "benchutil.h"
 #include "sim.h"
-#include "soils.h"
 
 static double now_s(void) {
   struct timespec ts;
@@ -25,7 +23,6 @@ static double now_s(void) {
 /* one slice, the exomars wheel at its static load on LETE sand, mid slip */
 static void slice_speed(const char *model) {
   SimSoilSet *ss = bu_soils(NULL, "lete_sand", model);
-  const TerraSoilEntry *e = &ss->table.e[0];
   TerraSliceIn in;
   memset(&in, 0, sizeof in);
   in.struct_size = sizeof in;
@@ -42,7 +39,7 @@ static void slice_speed(const char *model) {
   double sink = 0, t0 = now_s();
   for (int i = 0; i < n; i++) {
     in.theta1_rad = 0.25 + 1e-8 * (i & 1023); /* defeat caching of identical calls */
-    e->model->slice(&e->soil, e->param, &in, &out);
+    sim_soils_slice(ss, 0, &in, &out);
     sink += out.fz_N;
   }
   double t = now_s() - t0;

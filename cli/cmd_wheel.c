@@ -7,7 +7,6 @@
 
 #include "common.h"
 #include "sim.h"
-#include "soils.h"
 #include "wheelbed.h"
 
 void usage_wheel(FILE *f) {
@@ -177,7 +176,7 @@ int cmd_wheel(int argc, char **argv) {
     }
   if (sim_soils_rigid(soils, 0) == 1) {
     fprintf(stderr, "roverlab wheel: soil %s uses the rigid model: the test bed needs a soft-soil model (--model)\n",
-            soils->soil[0].name);
+            sim_soils_name(soils, 0));
     sim_soils_free(soils);
     return EXIT_BAD_INPUT;
   }

@@ -3,7 +3,7 @@
 add_library(roverlab_optim STATIC
   rng.c hypervolume.c nsga2.c nsga3.c benchmarks.c problem.c pool.c archive.c search.c rover_eval.c map.c seed.c sensitivity.c)
 target_include_directories(roverlab_optim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(roverlab_optim PUBLIC roverlab_static ${M_LIB})
+target_link_libraries(roverlab_optim PUBLIC roverlab_static ${M_LIB} PRIVATE roverlab_sim_internal)
 target_compile_options(roverlab_optim PRIVATE ${ROVERLAB_WARNINGS})
 # least squares for the sensitivity (sensitivity.c): LAPACK's dgels from OpenBLAS (Debian:
 # libopenblas-dev and liblapacke-dev)

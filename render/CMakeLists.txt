@@ -1,4 +1,4 @@
-# render/: off-screen frames of live runs through sim/view.h (OSMesa, fixed-function GL),
+# render/: off-screen frames of live runs through sim/include/view.h (OSMesa, fixed-function GL),
 # PNG through libpng, the overlay's text through cairo, MP4 through ffmpeg. Never link -lGL:
 # the GL entry points must come from OSMesa, or the frames come out blank.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa glu)

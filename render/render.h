@@ -1,7 +1,7 @@
 /* render.h - off-screen frames of live runs (OSMesa, fixed-function GL): the deformed terrain
  * coloured by soil and sinkage, stones, the rover's bodies from its rover file's shapes, a
  * camera and a text overlay; PNG files through libpng, written in a background thread while
- * the next frame is drawn; MP4 through ffmpeg. The runs are read through sim/view.h only.
+ * the next frame is drawn; MP4 through ffmpeg. The runs are read through sim/include/view.h only.
  *
  *   RenderDef def = render_def_default();
  *   Render *r = render_create(&def, err, sizeof err);

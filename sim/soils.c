@@ -216,6 +216,12 @@ const char *sim_soils_model(const SimSoilSet *set, int i) {
   return set && i >= 0 && i < set->n ? set->table.e[i].model->name : NULL;
 }
 
+int sim_soils_slice(const SimSoilSet *set, int i, const TerraSliceIn *in, TerraSliceOut *out) {
+  if (!set || i < 0 || i >= set->n) return -1;
+  const TerraSoilEntry *e = &set->table.e[i];
+  return e->model->slice(&e->soil, e->param, in, out);
+}
+
 int sim_soils_rigid(const SimSoilSet *set, int i) {
   if (!set || i < 0 || i >= set->n) return -1;
   return (set->table.e[i].model->flags & TERRA_MODEL_RIGID) != 0;

@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include "soil_contact.h"
+#include "soils.h"
 
 SimWheelBedSpec sim_wheelbed_defaults(void) {
   SimWheelBedSpec s;

@@ -107,3 +107,14 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/optim/optim.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/render/render.cmake)
 # roverlab report: the page in headless Chromium, bad input
 include(${CMAKE_CURRENT_SOURCE_DIR}/report/report.cmake)
+
+# white-box tests: they check the run's, the rover's and the soil set's internal state (ODE
+# bodies, wheel-contact states, the soil table), so they see sim's private headers; every
+# other test uses the public ones only
+foreach(t test_interleave test_noalloc test_power test_rock test_rut test_scenarios
+          test_soft_soil test_soil_load test_soil_soak test_statics test_step test_template
+          test_tipover test_wheel_model)
+  if(TARGET ${t})
+    target_link_libraries(${t} PRIVATE roverlab_sim_internal)
+  endif()
+endforeach()

@@ -35,7 +35,7 @@ echo "building $tmp/fuzz_loaders with $cc"
 # -fno-sanitize-recover: an undefined-behaviour report stops the run like a crash
 if ! "$cc" -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
     -fno-omit-frame-pointer -D_DEFAULT_SOURCE -std=c11 \
-    -I "$root/sim" -I "$root/terra" -I/usr/include/cjson \
+    -I "$root/sim/include" -I "$root/sim" -I "$root/terra" -I/usr/include/cjson \
     "$here/fuzz_loaders.c" "$root"/sim/*.c "$root"/terra/*.c \
     -lode -lcjson -lmatheval -lpng -lqhull_r -lm -o "$tmp/fuzz_loaders" 2>"$tmp/build.log"; then
   cat "$tmp/build.log" >&2

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "ensure.h"
+#include "run_internal.h"
 #include "testutil.h"
 
 #define STEPS 1500

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "ensure.h"
+#include "run_internal.h"
 #include "testutil.h"
 
 extern void *__libc_malloc(size_t);

@@ -7,6 +7,7 @@
 #include <math.h>
 
 #include "ensure.h"
+#include "run_internal.h"
 #include "testutil.h"
 
 static void check(double slope_deg) {

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "ensure.h"
+#include "run_internal.h"
 #include "testutil.h"
 
 /* the smallest share of its static load a wheel carries while driving over ruts at steady

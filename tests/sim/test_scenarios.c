@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "ensure.h"
+#include "run_internal.h"
 #include "testutil.h"
 
 static const char *const k_scenarios[] = {"flat_hard",   "slope_hard",   "plane_step",

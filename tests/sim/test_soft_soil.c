@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "ensure.h"
+#include "run_internal.h"
 #include "testutil.h"
 #include "wheelbed.h"
 

@@ -12,6 +12,7 @@
 #include <time.h>
 
 #include "ensure.h"
+#include "run_internal.h"
 #include "testutil.h"
 
 static const char *const k_soils[] = {"lete_sand",    "dry_sand",      "clayey_soil", "lunar_nominal",

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "ensure.h"
+#include "run_internal.h"
 #include "testutil.h"
 
 /* wheel loads averaged over the last second of a 4 s rest */

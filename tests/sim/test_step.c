@@ -6,6 +6,7 @@
 #include <stdio.h>
 
 #include "ensure.h"
+#include "run_internal.h"
 #include "testutil.h"
 
 static SimOutcome climb(const char *family, double diameters, double *dist) {

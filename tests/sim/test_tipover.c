@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "ensure.h"
+#include "run_internal.h"
 #include "testutil.h"
 
 #define DEG (M_PI / 180.0)

@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "ensure.h"
+#include "run_internal.h"
 #include "testutil.h"
 #include "wheelbed.h"
 

@@ -4,10 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "rover.h"
-#include "run_internal.h"
 #include "sim.h"
-#include "soils.h"
 
 static inline SimRover *tu_rover(const char *family, const SimOverride *ovr, int novr) {
   char path[1024], err[2048];

@@ -5,7 +5,7 @@
 #define ROVERLAB_SIM_WHEELBED_H
 #include <stddef.h>
 
-#include "soils.h"
+#include "sim.h"
 
 typedef struct SimWheelBedSpec {
   double radius_m, width_m;

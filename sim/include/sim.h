@@ -31,6 +31,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "soil_plugin.h"
 #include "terra.h"
 #include "relief.h"
 #include "stones.h"
@@ -297,6 +298,9 @@ int sim_soils_count(const SimSoilSet *set);
 const char *sim_soils_name(const SimSoilSet *set, int i);
 const char *sim_soils_model(const SimSoilSet *set, int i);
 int sim_soils_rigid(const SimSoilSet *set, int i);
+/* one slice of soil i by its model (soil_plugin.h), as the wheel contact asks for it; the
+ * model's return code, -1 for an index out of range */
+int sim_soils_slice(const SimSoilSet *set, int i, const TerraSliceIn *in, TerraSliceOut *out);
 
 /* ---- case assembly -------------------------------------------------------------------- */
 /* A case: a scenario (and variant), its soils with their models, and a rover, the overrides
