@@ -22,8 +22,8 @@ static double now(void) {
 static void make_telemetry(const char *path, double hz) {
   SimRover *rv = bu_rover("exomars");
   SimScenario *sc = bu_scenario("flat_soft", NULL, 0);
-  sc->duration_s = 30;
-  sc->telemetry_hz = hz;
+  bu_set(sc, SIM_SCENARIO_DURATION, 30);
+  bu_set(sc, SIM_SCENARIO_TELEMETRY_HZ, hz);
   SimSoilSet *ss = bu_soils(sc, NULL, NULL);
   FILE *f = fopen(path, "w");
   if (!f) {

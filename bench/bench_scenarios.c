@@ -19,7 +19,7 @@
 /* best of 2 runs by wall time; returns its real-time factor */
 static double bench(const SimRover *rv, const char *name) {
   SimScenario *sc = bu_scenario(name, NULL, 0);
-  SimSoilSet *ss = sc->soil[0] ? bu_soils(sc, NULL, NULL) : NULL;
+  SimSoilSet *ss = sim_scenario_soil(sc)[0] ? bu_soils(sc, NULL, NULL) : NULL;
   FILE *devnull = fopen("/dev/null", "w");
   SimRunOptions opt = {.telemetry = devnull, .lock_passive = 0, .soils = ss};
   SimMetrics best;
@@ -42,7 +42,9 @@ static double bench(const SimRover *rv, const char *name) {
   }
   double st = best.steps > 0 ? (double)best.steps : 1;
   double rtf = best.sim_time_s / best_wall;
-  const char *soil = !sc->soil[0] ? "rigid" : (sc->soil_implicit ? "rigid grid" : sc->soil);
+  const char *soil = !sim_scenario_soil(sc)[0]
+                         ? "rigid"
+                         : (sim_scenario_rigid_grid(sc) ? "rigid grid" : sim_scenario_soil(sc));
   printf("%-16s %-11s %5.1f s %6.1fx %8.2f %8.2f %8.2f %8.2f  %-9s %6d\n", name, soil,
          best.sim_time_s, rtf, 1e6 * best_wall / st, 1e6 * best.ode_wall_s / st,
          1e6 * best.soil_wall_s / st, 1e6 * (best_wall - best.ode_wall_s - best.soil_wall_s) / st,

@@ -52,9 +52,9 @@ static double run_speed(const char *scen, const char *soil, double duration, dou
                         SimMetrics *best) {
   SimRover *rv = bu_rover("exomars");
   SimScenario *sc = bu_scenario(scen, NULL, 0);
-  sc->duration_s = duration;
-  if (dt > 0) sc->dt_s = dt;
-  SimSoilSet *ss = sc->soil[0] || soil ? bu_soils(sc, soil, NULL) : NULL;
+  bu_set(sc, SIM_SCENARIO_DURATION, duration);
+  if (dt > 0) bu_set(sc, SIM_SCENARIO_DT, dt);
+  SimSoilSet *ss = sim_scenario_soil(sc)[0] || soil ? bu_soils(sc, soil, NULL) : NULL;
   SimRunOptions opt = {.telemetry = NULL, .lock_passive = 0, .soils = ss};
   double best_wall = 1e30;
   char err[1024];

@@ -29,6 +29,15 @@ static inline SimScenario *bu_scenario(const char *name, const SimOverride *o, i
   return s;
 }
 
+/* sets one of the scenario's numbers (sim_scenario_set) */
+static inline void bu_set(SimScenario *s, SimScenarioKey key, double value) {
+  char err[256];
+  if (sim_scenario_set(s, key, value, err, sizeof err)) {
+    fprintf(stderr, "%s\n", err);
+    exit(1);
+  }
+}
+
 #ifdef ROVERLAB_PLUGINS_BUILD
 /* the soils of sc (or only `soil` when sc is NULL), `model` replacing theirs when not NULL */
 static inline SimSoilSet *bu_soils(const SimScenario *sc, const char *soil, const char *model) {

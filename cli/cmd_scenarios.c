@@ -27,10 +27,12 @@ static int show(const char *assets, const char *name) {
     return EXIT_BAD_INPUT;
   }
   int n = sim_scenario_variant_count(sc);
-  printf("%-16s rover %-12s soil %-13s %s%d variant%s\n", sc->name, sc->rover,
-         sc->soil[0] && !sc->soil_implicit ? sc->soil : "rigid", sc->has_stones ? "stones, " : "",
+  printf("%-16s rover %-12s soil %-13s %s%d variant%s\n", sim_scenario_name(sc),
+         sim_scenario_rover(sc),
+         sim_scenario_soil(sc)[0] && !sim_scenario_rigid_grid(sc) ? sim_scenario_soil(sc) : "rigid",
+         sim_scenario_has_stones(sc) ? "stones, " : "",
          n, n == 1 ? "" : "s");
-  if (sc->nvar_axis > 0)
+  if (sim_scenario_variation_axes(sc) > 0)
     for (int k = 1; k <= n; k++) {
       char text[512];
       sim_scenario_variant_text(sc, k, text, sizeof text);

@@ -69,18 +69,18 @@ int cli_render_job(const CliRenderJob *j, CliRenderResult *res) {
     }
   }
   res->nrun = ncase;
-  snprintf(res->scenario, sizeof res->scenario, "%s", c[0].scenario->name);
+  snprintf(res->scenario, sizeof res->scenario, "%s", sim_scenario_name(c[0].scenario));
   for (int k = 0; k < ncase; k++) snprintf(res->rover[k], sizeof res->rover[k], "%s", sim_rover_family(c[k].rover));
   /* the overlay's title: scenario and soil (a soil file by its name) */
   char title[160], soil[64] = "";
-  if (c[0].scenario->soil[0]) {
-    const char *base = strrchr(c[0].scenario->soil, '/');
-    base = base ? base + 1 : c[0].scenario->soil;
+  if (sim_scenario_soil(c[0].scenario)[0]) {
+    const char *base = strrchr(sim_scenario_soil(c[0].scenario), '/');
+    base = base ? base + 1 : sim_scenario_soil(c[0].scenario);
     size_t n = strlen(base);
     if (n > 5 && strcmp(base + n - 5, ".json") == 0) n -= 5;
     snprintf(soil, sizeof soil, "  -  %.*s", (int)(n < 50 ? n : 50), base);
   }
-  snprintf(title, sizeof title, "%.60s%s", c[0].scenario->name, soil);
+  snprintf(title, sizeof title, "%.60s%s", sim_scenario_name(c[0].scenario), soil);
   RenderDef def = j->def;
   def.title = title;
 
@@ -133,12 +133,12 @@ int cli_render_job(const CliRenderJob *j, CliRenderResult *res) {
   }
 
   /* step the runs in turn to each frame's time, draw, hand the frame to the writer */
-  double duration = c[0].scenario->duration_s;
-  for (int k = 1; k < ncase; k++) duration = fmax(duration, c[k].scenario->duration_s);
+  double duration = sim_scenario_get(c[0].scenario, SIM_SCENARIO_DURATION);
+  for (int k = 1; k < ncase; k++) duration = fmax(duration, sim_scenario_get(c[k].scenario, SIM_SCENARIO_DURATION));
   long nframe = (long)floor(duration * j->fps + 1e-9) + 1;
   res->nframe = nframe;
   double t0 = now_s();
-  if (j->start) j->start(j->user, c[0].scenario->name, nframe);
+  if (j->start) j->start(j->user, sim_scenario_name(c[0].scenario), nframe);
   SimOutcome oc[RENDER_MAX_RUNS] = {SIM_RUNNING, SIM_RUNNING};
   int unstable = -1;
   long frame = 0;
@@ -146,7 +146,7 @@ int cli_render_job(const CliRenderJob *j, CliRenderResult *res) {
   for (long f = 0; f < nframe; f++) {
     double tf = (double)f / j->fps;
     for (int k = 0; k < ncase; k++)
-      while (oc[k] == SIM_RUNNING && sim_run_time(run[k]) + 0.5 * c[k].scenario->dt_s < tf)
+      while (oc[k] == SIM_RUNNING && sim_run_time(run[k]) + 0.5 * sim_scenario_get(c[k].scenario, SIM_SCENARIO_DT) < tf)
         oc[k] = sim_run_step(run[k]);
     for (int k = 0; k < ncase; k++)
       if (oc[k] == SIM_UNSTABLE && unstable < 0) unstable = k;
@@ -174,7 +174,7 @@ int cli_render_job(const CliRenderJob *j, CliRenderResult *res) {
   if (unstable >= 0) {
     const SimMetrics *m = &res->metrics[unstable];
     fprintf(stderr, "roverlab %s: %s on %s went unstable at t = %.3f s (%s): %ld frames kept in %s\n",
-            cmd, res->rover[unstable], c[unstable].scenario->name, m->sim_time_s, m->reason, frame, j->out);
+            cmd, res->rover[unstable], sim_scenario_name(c[unstable].scenario), m->sim_time_s, m->reason, frame, j->out);
     rc = 1;
   }
 done:

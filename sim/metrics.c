@@ -5,6 +5,7 @@
 #include <stdlib.h>
 
 #include "rover.h"
+#include "scenario.h"
 #include "sim.h"
 
 const char *sim_rover_family(const SimRover *r) { return r->family; }

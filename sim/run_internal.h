@@ -6,6 +6,7 @@
 
 #include "quantile.h"
 #include "rover.h"
+#include "scenario.h"
 #include "sim.h"
 #include "soils.h"
 #include "wheel_soil.h"

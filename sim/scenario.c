@@ -7,6 +7,7 @@
 
 #include "json_read.h"
 #include "params.h"
+#include "scenario.h"
 #include "sim.h"
 
 #define DEG (M_PI / 180.0)
@@ -590,4 +591,69 @@ SimScenario *sim_scenario_load_variant(const char *path, int k, const SimOverrid
   }
   s->variant = k;
   return s;
+}
+
+const char *sim_scenario_name(const SimScenario *s) { return s->name; }
+const char *sim_scenario_rover(const SimScenario *s) { return s->rover; }
+const char *sim_scenario_soil(const SimScenario *s) { return s->soil; }
+const char *sim_scenario_model(const SimScenario *s) { return s->model; }
+int sim_scenario_rigid_grid(const SimScenario *s) { return s->soil_implicit; }
+int sim_scenario_has_stones(const SimScenario *s) { return s->has_stones; }
+int sim_scenario_variant(const SimScenario *s) { return s->variant; }
+int sim_scenario_variation_axes(const SimScenario *s) { return s->nvar_axis; }
+
+/* the field a key names, its name in files, and the least it may be (open or closed) */
+static double *key_field(SimScenario *s, SimScenarioKey key, const char **name) {
+  switch (key) {
+    case SIM_SCENARIO_DURATION: *name = "duration_s"; return &s->duration_s;
+    case SIM_SCENARIO_SETTLE: *name = "settle_s"; return &s->settle_s;
+    case SIM_SCENARIO_DT: *name = "dt_s"; return &s->dt_s;
+    case SIM_SCENARIO_SPEED: *name = "speed_m_s"; return &s->speed_m_s;
+    case SIM_SCENARIO_GOAL: *name = "goal_m"; return &s->goal_m;
+    case SIM_SCENARIO_TELEMETRY_HZ: *name = "telemetry_hz"; return &s->telemetry_hz;
+    case SIM_SCENARIO_MAX_WALL: *name = "max_wall_s"; return &s->max_wall_s;
+  }
+  *name = NULL;
+  return NULL;
+}
+
+double sim_scenario_get(const SimScenario *s, SimScenarioKey key) {
+  const char *name;
+  const double *f = key_field((SimScenario *)s, key, &name);
+  return f ? *f : NAN;
+}
+
+int sim_scenario_set(SimScenario *s, SimScenarioKey key, double v, char *err, size_t err_size) {
+  const char *name;
+  double *f = key_field(s, key, &name);
+  if (!f) {
+    snprintf(err, err_size, "scenario key %d: expected a SimScenarioKey", (int)key);
+    return -1;
+  }
+  /* zero is allowed for the settling time, the speed and the goal */
+  int nonneg = key == SIM_SCENARIO_SETTLE || key == SIM_SCENARIO_SPEED || key == SIM_SCENARIO_GOAL;
+  if (!isfinite(v) || (nonneg ? !(v >= 0) : !(v > 0))) {
+    snprintf(err, err_size, "%s %g: expected a %s number", name, v,
+             nonneg ? "non-negative" : "positive");
+    return -1;
+  }
+  if (key == SIM_SCENARIO_DURATION && v > SIM_MAX_DURATION_S) {
+    snprintf(err, err_size, "%s %g: expected at most %g s", name, v, SIM_MAX_DURATION_S);
+    return -1;
+  }
+  if (key == SIM_SCENARIO_DURATION && !(v > s->settle_s)) {
+    snprintf(err, err_size, "%s %g: expected more than settle_s (%g s)", name, v, s->settle_s);
+    return -1;
+  }
+  if (key == SIM_SCENARIO_SETTLE && !(v < s->duration_s)) {
+    snprintf(err, err_size, "%s %g: expected less than duration_s (%g s)", name, v,
+             s->duration_s);
+    return -1;
+  }
+  if (key == SIM_SCENARIO_DT && v > 0.05) {
+    snprintf(err, err_size, "%s %g: expected a time step of at most 0.05 s", name, v);
+    return -1;
+  }
+  *f = v;
+  return 0;
 }

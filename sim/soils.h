@@ -2,6 +2,7 @@
  * loader is declared in sim.h). */
 #ifndef ROVERLAB_SIM_SOILS_H
 #define ROVERLAB_SIM_SOILS_H
+#include "scenario.h"
 #include "sim.h"
 #include "soil.h"
 #include "wheel_soil.h"

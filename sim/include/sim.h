@@ -23,8 +23,9 @@
  * - Loading (rovers, templates, scenarios, soils) and building from a template are not
  *   reentrant: libmatheval parses with global state, and a template's expressions hold the
  *   values of the build under way. One thread at a time.
- * - A loaded rover, scenario or soil set is never written after loading: several threads may
- *   read it, and several runs may share it. */
+ * - A loaded rover, scenario or soil set is never written by the runs that read it: several
+ *   threads may read it, and several runs may share it (a scenario's sim_scenario_set belongs
+ *   before its runs are created). */
 #ifndef ROVERLAB_SIM_H
 #define ROVERLAB_SIM_H
 #include <signal.h>
@@ -154,78 +155,9 @@ SimRover *sim_rover_template_build_values_status(const SimRoverTemplate *t, cons
                                                  size_t err_size);
 
 /* ---- scenario ------------------------------------------------------------------------- */
-typedef struct SimScenario {
-  char name[64];
-  char file[512];
-  char rover[256];        /* rover family name or file */
-  TerraGround ground;
-  double mu;              /* Coulomb friction, rover-ground */
-  double gravity[3];      /* [m/s^2], world */
-  double duration_s;      /* simulated time including settling */
-  double settle_s;        /* wheels held still at the start; metrics start after it */
-  double dt_s;            /* time step */
-  double speed_m_s;       /* commanded forward speed */
-  double ramp_s;          /* speed ramp after settling */
-  double start[3];        /* rover reference point (x, y, height above ground) [m] */
-  double start_yaw_rad;
-  double telemetry_hz;    /* telemetry rows per simulated second */
-  double goal_m;          /* distance that completes the run; 0 = run for the duration */
-  double stuck_window_s;  /* stuck: progress below stuck_fraction * speed over this window */
-  double stuck_fraction;
-  double tipped_deg;      /* tipped: chassis up axis this far from vertical */
-  double max_wall_s;      /* timeout: wall-clock limit [s] (SIM_DEFAULT_MAX_WALL_S) */
-  int solver_iterations;  /* ODE QuickStep iterations */
-  int servo_held_joints;  /* 1: position-held joints are ODE hinges with servos;
-                             0: welded (their bodies merged) while their target is fixed */
-  /* soft ground: a deformable heightfield over the ground, of soil `soil` with patches of
-   * others; soil[0] == 0 means rigid ground everywhere (Coulomb friction mu) */
-  char soil[512];         /* soil name (assets/soils) or file */
-  char model[64];         /* soil model overriding the soils' own, "" = theirs */
-  int npatch;
-  struct {
-    double x_m[2], y_m[2]; /* axis-aligned rectangle, world */
-    char soil[64];
-  } patch[SIM_MAX_PATCHES];
-  double terrain_length_m, terrain_width_m, terrain_cell_m;
-  double terrain_centre[2];
-  int slices;             /* lateral slices per wheel */
-  double berm_fraction;   /* share of displaced soil pushed ahead of a wheel */
-  /* relief added to the grid: none, a Gaussian random surface, or an elevation model */
-  enum { SIM_RELIEF_NONE = 0, SIM_RELIEF_GAUSSIAN, SIM_RELIEF_DEM } relief;
-  TerraGaussianSpec gaussian;
-  char dem_file[512];
-  double dem_cell_m, dem_z0_m, dem_range_m, dem_origin[2];
-  /* stones: rigid convex hulls on the ground */
-  int has_stones;
-  TerraStoneSpec stones;
-  double stone_mu;        /* Coulomb friction, wheel or chassis on stone */
-  int soil_implicit;      /* the grid is rigid ground ("hard") made for relief or edges; its
-                             contacts use mu */
-  /* variations: axes expanded into numbered instances (their cartesian product) */
-  int nvar_axis;
-  struct {
-    char name[SIM_OVERRIDE_NAME_MAX]; /* a scenario parameter, or "soil" / "gravity" */
-    int nvalue;
-    double value[SIM_MAX_VARIANT_VALUES];
-    char text[SIM_MAX_VARIANT_VALUES][32]; /* for soil and gravity */
-  } var_axis[SIM_MAX_VARIANT_AXES];
-  int variant;            /* the instance loaded, 0 = the scenario as written */
-  /* the initial state: the rover moving at init_speed (wheels rolling), and hinge joints
-   * turned from their nominal angle (the suspension's initial pose) */
-  double init_speed_m_s;
-  int ninit_joint;
-  struct {
-    char name[64];
-    double angle_rad;
-  } init_joint[16];
-  /* drawbar pull: a horizontal load on the chassis against the travel, in stages */
-  int ndrawbar;
-  double drawbar_N[SIM_MAX_DRAWBAR];
-  double drawbar_stage_s;
-  void *params;           /* the scenario's own parameters (SimParams) */
-  char soil_origin[48];   /* where `soil` comes from, for messages: "$.soil",
-                             "$.variations.soil[k]", or "" when set by the caller (--soil) */
-} SimScenario;
+/* a loaded scenario, opaque: read it through the functions below, change what a caller may
+ * change through sim_scenario_set (checked as the file's values are) */
+typedef struct SimScenario SimScenario;
 
 /* loads a scenario. Overrides whose names are scenario parameters are applied and flagged in
  * used[i] (may be NULL); the others are left for the rover. */
@@ -242,6 +174,39 @@ void sim_scenario_free(SimScenario *s);
 /* the scenario's own parameters (those --set can change), comma-separated into buf; returns
  * their number */
 int sim_scenario_param_names(const SimScenario *s, char *buf, size_t size);
+
+/* what the scenario says: its name, the rover it names (family or file), its soil ("" on
+ * rigid ground), 1 when its terrain grid is rigid ground made only for relief or edges, 1 when
+ * it has stones, the variant loaded (0: as written), its number of variation axes */
+const char *sim_scenario_name(const SimScenario *s);
+const char *sim_scenario_rover(const SimScenario *s);
+const char *sim_scenario_soil(const SimScenario *s);
+/* the soil model the scenario puts in place of its soils' own ("" for theirs) */
+const char *sim_scenario_model(const SimScenario *s);
+int sim_scenario_rigid_grid(const SimScenario *s);
+int sim_scenario_has_stones(const SimScenario *s);
+int sim_scenario_variant(const SimScenario *s);
+int sim_scenario_variation_axes(const SimScenario *s);
+
+/* the numbers a caller may read and change */
+typedef enum SimScenarioKey {
+  SIM_SCENARIO_DURATION = 0, /* duration_s: simulated time including settling, > settle_s and
+                                at most SIM_MAX_DURATION_S [s] */
+  SIM_SCENARIO_SETTLE,       /* settle_s: wheels held still at the start, >= 0 and less than
+                                duration_s [s] */
+  SIM_SCENARIO_DT,           /* dt_s: the time step, > 0 and at most 0.05 s */
+  SIM_SCENARIO_SPEED,        /* speed_m_s: the commanded forward speed, >= 0 [m/s] */
+  SIM_SCENARIO_GOAL,         /* goal_m: distance that completes the run, >= 0 (0: none) [m] */
+  SIM_SCENARIO_TELEMETRY_HZ, /* telemetry rows per simulated second, > 0 */
+  SIM_SCENARIO_MAX_WALL      /* max_wall_s: the wall-clock limit, > 0 [s] */
+} SimScenarioKey;
+/* the value of key; NAN for an unknown key */
+double sim_scenario_get(const SimScenario *s, SimScenarioKey key);
+/* sets key to value after the checks above; returns 0, or -1 with err ("duration_s 1: expected
+ * more than settle_s (2 s)") and the scenario unchanged. A scenario a run was created from must
+ * not be changed while the run lives. */
+int sim_scenario_set(SimScenario *s, SimScenarioKey key, double value, char *err,
+                     size_t err_size);
 
 /* variations: the number of instances (1 without), a line describing instance k (1-based),
  * and loading instance k of a file (0: as written), the user's overrides on top */

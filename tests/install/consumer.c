@@ -62,8 +62,16 @@ int main(int argc, char **argv) {
     sim_scenario_free(sc);
     return 2;
   }
-  sc->duration_s = 3; /* keep the test short; the scenario's settle_s is 2 s */
-  if (sc->settle_s >= sc->duration_s) sc->settle_s = 0.5 * sc->duration_s;
+  /* keep the test short; the scenario's settle_s is 2 s */
+  if (sim_scenario_get(sc, SIM_SCENARIO_SETTLE) >= 3 &&
+      sim_scenario_set(sc, SIM_SCENARIO_SETTLE, 1.5, err, sizeof err)) {
+    fprintf(stderr, "consumer: %s\n", err);
+    return 2;
+  }
+  if (sim_scenario_set(sc, SIM_SCENARIO_DURATION, 3, err, sizeof err)) {
+    fprintf(stderr, "consumer: %s\n", err);
+    return 2;
+  }
   SimRun *run = sim_run_create(rv, sc, NULL, err, sizeof err);
   if (!run) {
     fprintf(stderr, "consumer: %s\n", err);

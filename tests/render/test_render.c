@@ -31,11 +31,12 @@ static Case load(const char *scenario, double duration) {
   snprintf(path, sizeof path, "%s/scenarios/%s.json", ROVERLAB_ASSETS_BUILD, scenario);
   c.sc = sim_scenario_load(path, NULL, 0, NULL, err, sizeof err);
   if (!c.sc) fprintf(stderr, "%s\n", err), exit(1);
-  c.sc->duration_s = duration;
+  if (sim_scenario_set(c.sc, SIM_SCENARIO_DURATION, duration, err, sizeof err))
+    fprintf(stderr, "%s\n", err), exit(1);
   snprintf(path, sizeof path, "%s/rovers/exomars.json", ROVERLAB_ASSETS_BUILD);
   c.rv = sim_rover_load(path, NULL, 0, err, sizeof err);
   if (!c.rv) fprintf(stderr, "%s\n", err), exit(1);
-  if (c.sc->soil[0]) {
+  if (sim_scenario_soil(c.sc)[0]) {
     const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
     SimSoilRequest req = {ROVERLAB_ASSETS_BUILD, dirs, NULL, NULL, 0, NULL, 0, NULL};
     c.soils = sim_soils_load(c.sc, &req, err, sizeof err);

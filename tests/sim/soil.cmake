@@ -19,3 +19,7 @@ add_test(NAME sim_case_assembly COMMAND test_case)
 roverlab_test(test_status sim/test_status.c)
 add_dependencies(test_status rigid bekker_wong bekker_closed)
 add_test(NAME sim_status_codes COMMAND test_status)
+
+# the scenario's numbers through its checked setters
+roverlab_test(test_scenario_set sim/test_scenario_set.c)
+add_test(NAME sim_scenario_setters COMMAND test_scenario_set)

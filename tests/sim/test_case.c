@@ -26,9 +26,9 @@ int main(void) {
     double r = 0;
     ENSURE(sim_rover_param(c.rover, "wheel_radius", &r) == 0);
     ENSURE_NEAR(r, 0.16, 0);
-    ENSURE_NEAR(c.scenario->speed_m_s, 0.02, 0);
-    ENSURE_NEAR(c.scenario->duration_s, 4, 0);
-    ENSURE_NEAR(c.scenario->goal_m, 0.01, 0);
+    ENSURE_NEAR(sim_scenario_get(c.scenario, SIM_SCENARIO_SPEED), 0.02, 0);
+    ENSURE_NEAR(sim_scenario_get(c.scenario, SIM_SCENARIO_DURATION), 4, 0);
+    ENSURE_NEAR(sim_scenario_get(c.scenario, SIM_SCENARIO_GOAL), 0.01, 0);
     ENSURE(c.soils != NULL);
     ENSURE(strstr(c.rover_path, "rovers/exomars.json") != NULL);
     /* the same case runs twice with the same numbers */

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "ensure.h"
+#include "scenario.h"
 #include "testutil.h"
 
 typedef struct Result {

@@ -15,8 +15,8 @@ static char *telemetry_for(const char *family, const char *scenario, double dura
                            size_t *len) {
   SimRover *rv = tu_rover(family, NULL, 0);
   SimScenario *sc = tu_scenario(scenario, NULL, 0);
-  sc->duration_s = duration_s;
-  sc->telemetry_hz = 100;
+  tu_set(sc, SIM_SCENARIO_DURATION, duration_s);
+  tu_set(sc, SIM_SCENARIO_TELEMETRY_HZ, 100);
   SimSoilSet *soils = tu_soils(sc, 0);
   char *buf = NULL;
   FILE *f = open_memstream(&buf, len);

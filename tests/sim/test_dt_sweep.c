@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "ensure.h"
+#include "scenario.h"
 #include "testutil.h"
 
 static const char *const k_scenarios[] = {"flat_hard",   "slope_hard",   "plane_step",

@@ -180,7 +180,7 @@ static void run_metrics(const SimRover *r, SimMetrics *m, double pose[7]) {
   SimScenario *sc = sim_scenario_load(path, &dur, 1, NULL, err, sizeof err);
   ENSURE(sc != NULL);
   if (!sc) return;
-  sc->duration_s = 4.0;
+  ENSURE(sim_scenario_set(sc, SIM_SCENARIO_DURATION, 4.0, err, sizeof err) == 0);
   SimRun *run = sim_run_create(r, sc, NULL, err, sizeof err);
   ENSURE(run != NULL);
   if (!run) return;

@@ -30,16 +30,26 @@ static inline SimScenario *tu_scenario(const char *name, const SimOverride *ovr,
 
 /* the scenario's soils with the built plugins (NULL for a rigid-ground scenario) */
 static inline SimSoilSet *tu_soils(const SimScenario *sc, int textbook) {
-  if (!sc->soil[0]) return NULL;
+  if (!sim_scenario_soil(sc)[0]) return NULL;
   char err[2048];
   const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
-  SimSoilRequest req = {ROVERLAB_ASSETS_BUILD, dirs, NULL, sc->model, textbook, NULL, 0, NULL};
+  SimSoilRequest req = {ROVERLAB_ASSETS_BUILD, dirs, NULL, sim_scenario_model(sc), textbook,
+                        NULL, 0, NULL};
   SimSoilSet *ss = sim_soils_load(sc, &req, err, sizeof err);
   if (!ss) {
-    fprintf(stderr, "cannot load the soils of %s: %s\n", sc->name, err);
+    fprintf(stderr, "cannot load the soils of %s: %s\n", sim_scenario_name(sc), err);
     exit(1);
   }
   return ss;
+}
+
+/* sets one of the scenario's numbers (sim_scenario_set) */
+static inline void tu_set(SimScenario *s, SimScenarioKey key, double value) {
+  char err[256];
+  if (sim_scenario_set(s, key, value, err, sizeof err)) {
+    fprintf(stderr, "%s\n", err);
+    exit(1);
+  }
 }
 
 static inline SimRun *tu_run(const SimRover *r, const SimScenario *s, const SimRunOptions *o) {
