@@ -40,7 +40,7 @@ static void make_telemetry(const char *path, double hz) {
   sim_run_to_end(run);
   sim_run_free(run);
   fclose(f);
-  sim_soils_free(ss);
+  sim_soil_set_free(ss);
   sim_scenario_free(sc);
   sim_rover_free(rv);
 }

@@ -120,7 +120,7 @@ static void bench(int w, int h, int nframe, const char *dir) {
   render_writer_free(wr);
   render_free(r);
   sim_run_free(run);
-  sim_soils_free(soils);
+  sim_soil_set_free(soils);
   sim_rover_free(rv);
   sim_scenario_free(sc);
 }

@@ -50,7 +50,7 @@ static double bench(const SimRover *rv, const char *name) {
          1e6 * best.soil_wall_s / st, 1e6 * (best_wall - best.ode_wall_s - best.soil_wall_s) / st,
          sim_outcome_name(best.outcome), best.nstones);
   fclose(devnull);
-  sim_soils_free(ss);
+  sim_soil_set_free(ss);
   sim_scenario_free(sc);
   return rtf;
 }

@@ -39,12 +39,12 @@ static void slice_speed(const char *model) {
   double sink = 0, t0 = now_s();
   for (int i = 0; i < n; i++) {
     in.theta1_rad = 0.25 + 1e-8 * (i & 1023); /* defeat caching of identical calls */
-    sim_soils_slice(ss, 0, &in, &out);
+    sim_soil_set_slice(ss, 0, &in, &out);
     sink += out.fz_N;
   }
   double t = now_s() - t0;
   printf("%-13s %6.1f ns per slice evaluation (checksum %.3g)\n", model, 1e9 * t / n, sink);
-  sim_soils_free(ss);
+  sim_soil_set_free(ss);
 }
 
 /* best of 3 runs; returns the wall time */
@@ -72,7 +72,7 @@ static double run_speed(const char *scen, const char *soil, double duration, dou
     }
     sim_run_free(run);
   }
-  sim_soils_free(ss);
+  sim_soil_set_free(ss);
   sim_scenario_free(sc);
   sim_rover_free(rv);
   return best_wall;

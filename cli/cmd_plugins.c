@@ -3,7 +3,7 @@
 #include <string.h>
 
 #include "common.h"
-#include "soil_model.h"
+#include "plugin_host.h"
 
 void usage_plugins(FILE *f) {
   fputs("usage: roverlab plugins\n\n"
@@ -46,12 +46,12 @@ int cmd_plugins(int argc, char **argv) {
   }
   char buf[4096];
   const char *dirs[16];
-  int nd = terra_model_search_path(cli_plugin_builtin(), buf, sizeof buf, dirs, 16);
+  int nd = terra_plugin_search_path(cli_plugin_builtin(), buf, sizeof buf, dirs, 16);
   printf("plugin folders:");
   for (int i = 0; i < nd; i++) printf(" %s", dirs[i]);
   printf("\n\n");
   ListState ls = {0};
-  int n = terra_model_list(dirs, show, &ls);
+  int n = terra_plugin_list(dirs, show, &ls);
   if (n == 0) {
     fprintf(stderr, "roverlab plugins: no soil models found\n");
     return 1;

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "common.h"
+#include "plugin_host.h"
 #include "sim.h"
 #include "wheelbed.h"
 
@@ -159,10 +160,10 @@ int cmd_wheel(int argc, char **argv) {
   const char *assets = cli_assets_dir(assets_flag);
   char pbuf[4096];
   const char *dirs[16];
-  terra_model_search_path(cli_plugin_builtin(), pbuf, sizeof pbuf, dirs, 16);
+  terra_plugin_search_path(cli_plugin_builtin(), pbuf, sizeof pbuf, dirs, 16);
   int used[MAX_SETS] = {0};
-  SimSoilRequest req = {assets, dirs, soil, model, textbook, sets, nset, used};
-  SimSoilSet *soils = sim_soils_load(NULL, &req, err, sizeof err);
+  SimSoilSetRequest req = {assets, dirs, soil, model, textbook, sets, nset, used};
+  SimSoilSet *soils = sim_soil_set_load(NULL, &req, err, sizeof err);
   if (!soils) {
     fprintf(stderr, "roverlab wheel: %s\n", err);
     return EXIT_BAD_INPUT;
@@ -170,14 +171,14 @@ int cmd_wheel(int argc, char **argv) {
   for (int i = 0; i < nset; i++)
     if (!used[i]) {
       fprintf(stderr, "roverlab wheel: --set %s=%g: unknown name: expected a parameter of soil %s or of model %s\n",
-              sets[i].name, sets[i].value, sim_soils_name(soils, 0), sim_soils_model(soils, 0));
-      sim_soils_free(soils);
+              sets[i].name, sets[i].value, sim_soil_set_name(soils, 0), sim_soil_set_model(soils, 0));
+      sim_soil_set_free(soils);
       return EXIT_BAD_INPUT;
     }
-  if (sim_soils_rigid(soils, 0) == 1) {
+  if (sim_soil_set_rigid(soils, 0) == 1) {
     fprintf(stderr, "roverlab wheel: soil %s uses the rigid model: the test bed needs a soft-soil model (--model)\n",
-            sim_soils_name(soils, 0));
-    sim_soils_free(soils);
+            sim_soil_set_name(soils, 0));
+    sim_soil_set_free(soils);
     return EXIT_BAD_INPUT;
   }
   /* the output: its folder is made like sim's; a file that cannot be written is an output
@@ -192,14 +193,14 @@ int cmd_wheel(int argc, char **argv) {
       if (cli_mkdir_p(dir)) {
         fprintf(stderr, "roverlab wheel: --out %s: cannot create the folder %s (%s)\n", out, dir,
                 strerror(errno));
-        sim_soils_free(soils);
+        sim_soil_set_free(soils);
         return 1;
       }
     }
     f = fopen(out, "w");
     if (!f) {
       fprintf(stderr, "roverlab wheel: --out %s: cannot write (%s)\n", out, strerror(errno));
-      sim_soils_free(soils);
+      sim_soil_set_free(soils);
       return 1;
     }
   }
@@ -238,13 +239,13 @@ int cmd_wheel(int argc, char **argv) {
   if (werr) {
     fprintf(stderr, "roverlab wheel: %s: write error (%s)\n", out ? out : "standard output",
             strerror(errno ? errno : EIO));
-    sim_soils_free(soils);
+    sim_soil_set_free(soils);
     return 1;
   }
   if (out)
     fprintf(stderr, "roverlab wheel: %d slips on %s (%s), %.0fx real time%s: %s\n", nslip,
-            sim_soils_name(soils, 0), sim_soils_model(soils, 0), wall > 0 ? simt / wall : 0,
+            sim_soil_set_name(soils, 0), sim_soil_set_model(soils, 0), wall > 0 ? simt / wall : 0,
             flagged ? ", with warnings" : "", out);
-  sim_soils_free(soils);
+  sim_soil_set_free(soils);
   return rc;
 }

@@ -7,8 +7,8 @@
 #include <unistd.h>
 
 #include "sim.h"
-#include "soil_model.h"
-#include "soils.h"
+#include "plugin_host.h"
+#include "soil_set.h"
 
 static const char *const k_families[] = {"exomars", "rocker_bogie", "four_wheel", NULL};
 
@@ -17,7 +17,7 @@ static const char *label(const char *l, const char *dflt) { return l ? l : dflt;
 void sim_case_free(SimCase *c) {
   if (!c) return;
   sim_rover_free(c->rover);
-  sim_soils_free(c->soils);
+  sim_soil_set_free(c->soils);
   sim_scenario_free(c->scenario);
   memset(c, 0, sizeof *c);
 }
@@ -102,11 +102,11 @@ int sim_case_load(const SimCaseDef *d, SimCase *c, char *err, size_t err_size) {
     const char *dirs[16];
     const char *const *use = d->plugin_dirs;
     if (!use) {
-      terra_model_search_path(d->plugin_builtin, pbuf, sizeof pbuf, dirs, 16);
+      terra_plugin_search_path(d->plugin_builtin, pbuf, sizeof pbuf, dirs, 16);
       use = dirs;
     }
-    SimSoilRequest req = {d->assets_dir, use, NULL, sc->model, 0, d->ovr, d->novr, c->used};
-    c->soils = sim_soils_load_status(sc, &req, &st, err, err_size);
+    SimSoilSetRequest req = {d->assets_dir, use, NULL, sc->model, 0, d->ovr, d->novr, c->used};
+    c->soils = sim_soil_set_load_status(sc, &req, &st, err, err_size);
     if (!c->soils) goto fail;
   }
   /* the rover takes the overrides nobody else did */
@@ -154,7 +154,7 @@ int sim_case_check_speed(const SimCaseDef *d, const SimScenario *sc, const SimRo
 static void soil_keys(char *buf, size_t size) {
   size_t k = 0;
   buf[0] = 0;
-  const char *const *names = sim_soil_param_names();
+  const char *const *names = sim_soil_file_param_names();
   for (int i = 0; names[i] && k < size; i++) {
     int n = snprintf(buf + k, size - k, "%s%s", i ? ", " : "", names[i]);
     if (n > 0) k += (size_t)n;
@@ -194,9 +194,9 @@ void sim_case_explain_override(const SimCaseDef *d, const SimScenario *sc,
     if (k < err_size) k += (size_t)snprintf(err + k, err_size - k, " (%s)", keys);
     /* each model once */
     for (int i = 0; i < soils->n && k < err_size; i++) {
-      const TerraSoilModel *m = soils->model[i].m;
+      const TerraSoilModel *m = soils->plugin[i].m;
       int seen = 0;
-      for (int j = 0; j < i; j++) seen |= soils->model[j].m == m;
+      for (int j = 0; j < i; j++) seen |= soils->plugin[j].m == m;
       if (seen || m->nparam == 0) continue;
       k += (size_t)snprintf(err + k, err_size - k, ", of soil model %s (", m->name);
       for (int j = 0; j < m->nparam && k < err_size; j++)

@@ -31,9 +31,9 @@ static void soil_contacts(SimRun *run) {
     double ax[3];
     sim_run_hinge_axis(run, rv->wheel[w].joint, ax);
     TerraWheelIn *in = &run->win[w];
-    sim_soil_wheel_state(run->body[rv->wheel[w].body], ax, in);
+    sim_soil_contact_wheel_state(run->body[rv->wheel[w].body], ax, in);
     terra_wheel_soil(run->hf, &run->soils->table, in, &run->wst[w], &run->wout[w]);
-    run->wjoint[w] = sim_soil_apply(run->world, run->contact_group, run->body[rv->wheel[w].body],
+    run->wjoint[w] = sim_soil_contact_apply(run->world, run->contact_group, run->body[rv->wheel[w].body],
                                     &run->wout[w], run->dt, in->gravity_m_s2, &run->wfb[w]);
   }
   run->soil_wall_s += sim_run_now_s() - t0;
@@ -123,7 +123,7 @@ static void rigid_wheel_contacts(SimRun *run, int b, int w) {
   for (int s = 0; s < ns; s++) {
     double y = -0.5 * b_m + (s + 0.5) * b_m / ns;
     double best = 0, bp[3] = {0, 0, 0};
-    const TerraSoilEntry *se = NULL;
+    const TerraSoilTableEntry *se = NULL;
     for (double th = -70; th <= 70.0001; th += RIM_STEP_DEG) {
       double ct = cos(th * SIM_DEG), st = sin(th * SIM_DEG), p[3];
       for (int k = 0; k < 3; k++) p[k] = c[k] + y * a[k] + r * (ct * dn[k] + st * fw[k]);
@@ -132,7 +132,7 @@ static void rigid_wheel_contacts(SimRun *run, int b, int w) {
       /* only rigid ground: the rim in soft soil is terra's (a rock face ahead of a wheel in
        * sand is met here, by the rim's front) */
       int sid = terra_hf_soil_at(hf, p[0], p[1], 0);
-      const TerraSoilEntry *e = &run->soils->table.e[sid < run->soils->table.n ? sid : 0];
+      const TerraSoilTableEntry *e = &run->soils->table.e[sid < run->soils->table.n ? sid : 0];
       if (!(e->model->flags & TERRA_MODEL_RIGID)) continue;
       best = gap;
       se = e;

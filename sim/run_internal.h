@@ -8,7 +8,7 @@
 #include "rover.h"
 #include "scenario.h"
 #include "sim.h"
-#include "soils.h"
+#include "soil_set.h"
 #include "wheel_soil.h"
 
 #define SIM_MAX_CONTACTS 512

@@ -54,7 +54,7 @@ int sim_run_build_soil(SimRun *run, char *err, size_t err_size) {
   const SimSoilSet *ss = run->opt.soils;
   if (!ss || ss->n < 1) {
     snprintf(err, err_size, "%s: soil \"%s\": expected the scenario's soils loaded "
-             "(sim_soils_load) and passed in SimRunOptions.soils", sc->file, sc->soil);
+             "(sim_soil_set_load) and passed in SimRunOptions.soils", sc->file, sc->soil);
     return -1;
   }
   run->soils = ss;

@@ -53,7 +53,7 @@ void sim_run_read_wheels(SimRun *run) {
       /* soft soil: the soil's force on the wheel (explicit part plus the shear joint's) */
       const TerraWheelOut *o = &run->wout[w];
       double f[3];
-      sim_soil_force(o, run->wjoint[w], &run->wfb[w], f);
+      sim_soil_contact_force(o, run->wjoint[w], &run->wfb[w], f);
       double fz = vec3_dot(f, o->n), fx = vec3_dot(f, o->d);
       /* heading sense: d follows the travel, the metric follows the wheel's forward */
       double fwd0[3];

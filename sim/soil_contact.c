@@ -16,7 +16,7 @@ static double lateral_preload(const TerraWheelOut *out) {
   return out->lat_N > cap ? cap : (out->lat_N < -cap ? -cap : out->lat_N);
 }
 
-void sim_soil_wheel_state(dBodyID body, const double axle[3], TerraWheelIn *in) {
+void sim_soil_contact_wheel_state(dBodyID body, const double axle[3], TerraWheelIn *in) {
   const dReal *p = dBodyGetPosition(body), *v = dBodyGetLinearVel(body);
   const dReal *w = dBodyGetAngularVel(body);
   for (int k = 0; k < 3; k++) {
@@ -27,7 +27,7 @@ void sim_soil_wheel_state(dBodyID body, const double axle[3], TerraWheelIn *in) 
   in->omega = w[0] * axle[0] + w[1] * axle[1] + w[2] * axle[2];
 }
 
-dJointID sim_soil_apply(dWorldID world, dJointGroupID group, dBodyID body,
+dJointID sim_soil_contact_apply(dWorldID world, dJointGroupID group, dBodyID body,
                         const TerraWheelOut *out, double step_s, double gravity,
                         dJointFeedback *fb) {
   if (!out->soil_slices) return 0;
@@ -77,7 +77,7 @@ dJointID sim_soil_apply(dWorldID world, dJointGroupID group, dBodyID body,
   return j;
 }
 
-void sim_soil_force(const TerraWheelOut *out, dJointID joint, const dJointFeedback *fb,
+void sim_soil_contact_force(const TerraWheelOut *out, dJointID joint, const dJointFeedback *fb,
                     double f[3]) {
   double lp = out->soil_slices ? lateral_preload(out) : 0;
   for (int k = 0; k < 3; k++) f[k] = out->soil_slices ? out->f_centre[k] + lp * out->a[k] : 0;

@@ -8,7 +8,7 @@
 #include <time.h>
 
 #include "soil_contact.h"
-#include "soils.h"
+#include "soil_set.h"
 
 SimWheelBedSpec sim_wheelbed_defaults(void) {
   SimWheelBedSpec s;
@@ -200,9 +200,9 @@ int sim_wheelbed_run(const SimWheelBedSpec *sp, const SimSoilSet *soils, double 
   int rc = 0;
   for (long i = 0; i < steps; i++) {
     dJointGroupEmpty(group);
-    sim_soil_wheel_state(wheel, axle, &in);
+    sim_soil_contact_wheel_state(wheel, axle, &in);
     terra_wheel_soil(hf, &soils->table, &in, &st, &wo);
-    dJointID sj = sim_soil_apply(world, group, wheel, &wo, sp->dt_s, sp->gravity_m_s2, &sfb);
+    dJointID sj = sim_soil_contact_apply(world, group, wheel, &wo, sp->dt_s, sp->gravity_m_s2, &sfb);
     dWorldQuickStep(world, sp->dt_s);
     terra_wheel_deform(hf, &soils->table, &in, &st, &wo);
     const dReal *p = dBodyGetPosition(wheel);
@@ -214,7 +214,7 @@ int sim_wheelbed_run(const SimWheelBedSpec *sp, const SimSoilSet *soils, double 
     }
     if (i < settle) continue;
     double f[3];
-    sim_soil_force(&wo, sj, &sfb, f);
+    sim_soil_contact_force(&wo, sj, &sfb, f);
     /* the motor's torque on the wheel about its axle balances the soil's at steady state */
     double tq = hfb.t1[1];
     sum_z += wo.sinkage_m;

@@ -128,7 +128,7 @@ typedef struct PatchSums {
 typedef struct SliceMemo {
   TerraSliceIn in;
   TerraSliceOut out;
-  const TerraSoilEntry *se;
+  const TerraSoilTableEntry *se;
   int ok, rc;
 } SliceMemo;
 
@@ -261,7 +261,7 @@ static void slice_input(const TerraHeightfield *hf, const TerraSoilTable *soils,
                         const double ck[3], int sid, double th1, double zl, TerraSliceIn *si) {
   double r = w->r;
   const double *d = w->d;
-  const TerraSoilEntry *se = &soils->e[sid];
+  const TerraSoilTableEntry *se = &soils->e[sid];
   /* this wheel's own unloading: the imprint it left is refreshed as it rolls on */
   double L = r * th1 + hf->cell_m;
   if (st->z_peak[k] > zl) st->z_peak[k] -= (st->z_peak[k] - zl) * fmin(1.0, w->travel / L);
@@ -308,7 +308,7 @@ static void slice_input(const TerraHeightfield *hf, const TerraSoilTable *soils,
 /* slice stresses: the model's answer for slice k, or the last slice's when the inputs are the
  * same (a model with state sees its slice index, so it is called for each). returns the
  * model's code */
-static int slice_eval(const TerraSoilEntry *se, int k, const TerraSliceIn *si, SliceMemo *memo,
+static int slice_eval(const TerraSoilTableEntry *se, int k, const TerraSliceIn *si, SliceMemo *memo,
                       TerraSliceOut *so) {
   memset(so, 0, sizeof *so);
   if (k > 0 && memo->ok && memo->se == se && memcmp(si, &memo->in, sizeof *si) == 0) {
@@ -335,7 +335,7 @@ static int slice_finite(const TerraSliceOut *so, double r) {
 }
 
 /* sums: one slice's resultants on soil se (id sid, local sinkage zl) added to the patch's */
-static void sums_add(PatchSums *sum, const TerraSoilEntry *se, int sid, const TerraSliceOut *so,
+static void sums_add(PatchSums *sum, const TerraSoilTableEntry *se, int sid, const TerraSliceOut *so,
                      double zl, double r, TerraWheelOut *out) {
   out->soil_slices++;
   sum->fz += so->fz_N;
@@ -369,7 +369,7 @@ static void patch_slices(const TerraHeightfield *hf, const TerraSoilTable *soils
     double ck[3] = {in->c[0] + y * a[0], in->c[1] + y * a[1], in->c[2] + y * a[2]};
     int sid = terra_hf_soil_at(hf, ck[0] - r * n[0], ck[1] - r * n[1], 0);
     if (sid >= soils->n) sid = 0;
-    const TerraSoilEntry *se = &soils->e[sid];
+    const TerraSoilTableEntry *se = &soils->e[sid];
     int buried = 0;
     double th1 = slice_entry(hf, st, w, k, ck, &buried);
     if (se->model->flags & TERRA_MODEL_RIGID) {
@@ -605,7 +605,7 @@ void terra_wheel_deform(TerraHeightfield *hf, const TerraSoilTable *soils,
 }
 
 /* resultants of all slices at one entry angle on flat virgin soil */
-static void steady_sum(const TerraSoilEntry *e, const TerraWheelIn *in, double th1, double slip,
+static void steady_sum(const TerraSoilTableEntry *e, const TerraWheelIn *in, double th1, double slip,
                        double resting, TerraSteady *out) {
   int ns = in->nslice < 1 ? 1 : (in->nslice > TERRA_MAX_SLICES ? TERRA_MAX_SLICES : in->nslice);
   TerraSliceIn si;
@@ -643,7 +643,7 @@ static void steady_sum(const TerraSoilEntry *e, const TerraWheelIn *in, double t
   }
 }
 
-int terra_wheel_steady(const TerraSoilEntry *e, const TerraWheelIn *in, double load_N,
+int terra_wheel_steady(const TerraSoilTableEntry *e, const TerraWheelIn *in, double load_N,
                        double slip, double resting, TerraSteady *out) {
   double lo = 0, hi = 0.5 * M_PI;
   steady_sum(e, in, hi, slip, resting, out);
@@ -661,7 +661,7 @@ int terra_wheel_steady(const TerraSoilEntry *e, const TerraWheelIn *in, double l
 void terra_wheel_state_reset(TerraWheelState *st, const TerraSoilTable *soils) {
   memset(st, 0, offsetof(TerraWheelState, model_ready));
   for (int q = 0; q < soils->n && q < TERRA_MAX_SOILS; q++) {
-    const TerraSoilEntry *e = &soils->e[q];
+    const TerraSoilTableEntry *e = &soils->e[q];
     if (st->model_ready[q])
       terra_model_state_reset(e->model, st->model_state[q], &e->soil, e->param);
   }

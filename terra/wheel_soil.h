@@ -9,21 +9,21 @@
 #ifndef ROVERLAB_TERRA_WHEEL_SOIL_H
 #define ROVERLAB_TERRA_WHEEL_SOIL_H
 #include "heightfield.h"
-#include "soil_model.h"
+#include "plugin_host.h"
 
 #define TERRA_MAX_SLICES 32
 
 /* the soils a terrain's ids refer to, with their models and model parameters */
-typedef struct TerraSoilEntry {
+typedef struct TerraSoilTableEntry {
   char name[64];
   TerraSoil soil;
   const TerraSoilModel *model;
   double param[TERRA_MODEL_MAX_PARAM];
-} TerraSoilEntry;
+} TerraSoilTableEntry;
 
 typedef struct TerraSoilTable {
   int n;
-  TerraSoilEntry e[TERRA_MAX_SOILS];
+  TerraSoilTableEntry e[TERRA_MAX_SOILS];
   double berm_fraction;   /* share of the displaced soil pushed ahead of the wheel; the rest
                              goes to the rims of the rut */
   int own_unloading;      /* a wheel that rises in its own imprint unloads elastically */
@@ -117,7 +117,7 @@ void terra_wheel_deform(TerraHeightfield *hf, const TerraSoilTable *soils,
 typedef struct TerraSteady {
   double theta1_rad, sinkage_m, fz_N, drawbar_pull_N, torque_Nm;
 } TerraSteady;
-int terra_wheel_steady(const TerraSoilEntry *e, const TerraWheelIn *in, double load_N,
+int terra_wheel_steady(const TerraSoilTableEntry *e, const TerraWheelIn *in, double load_N,
                        double slip, double resting, TerraSteady *out);
 
 #endif

@@ -9,7 +9,7 @@ function(roverlab_test name src)
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim/stability.cmake)
-# soil files (sim/soil_load.c); soil models and their plugin host (plugins/, terra/)
+# soil files (sim/soil_file.c); soil models and their plugin host (plugins/, terra/)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim/soil.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/terra/terra.cmake)
 

@@ -236,7 +236,7 @@ const char *sim_contact_state_name(int state);
 typedef struct SimSoilSet SimSoilSet;
 
 /* what to load: soil files are "<assets>/soils/<name>.json" unless the name is a path */
-typedef struct SimSoilRequest {
+typedef struct SimSoilSetRequest {
   const char *assets_dir;
   const char *const *plugin_dirs;  /* NULL-terminated folders searched for models, in order */
   const char *soil;                /* replaces the scenario's base soil when not NULL/"" */
@@ -246,26 +246,26 @@ typedef struct SimSoilRequest {
   const SimOverride *ovr;          /* soil and model parameters by name */
   int novr;
   int *used;                       /* flags the overrides applied (may be NULL) */
-} SimSoilRequest;
+} SimSoilSetRequest;
 
 /* loads the soils the scenario names (NULL scenario: only req->soil). returns NULL with err on
  * a bad soil file, an unknown or refused model, a model parameter out of its bounds. */
-SimSoilSet *sim_soils_load(const SimScenario *sc, const SimSoilRequest *req, char *err,
+SimSoilSet *sim_soil_set_load(const SimScenario *sc, const SimSoilSetRequest *req, char *err,
                            size_t err_size);
 /* the same, saying why it failed (status may be NULL; SIM_OK on success) */
-SimSoilSet *sim_soils_load_status(const SimScenario *sc, const SimSoilRequest *req,
+SimSoilSet *sim_soil_set_load_status(const SimScenario *sc, const SimSoilSetRequest *req,
                                   SimStatus *status, char *err, size_t err_size);
-void sim_soils_free(SimSoilSet *set);
+void sim_soil_set_free(SimSoilSet *set);
 /* the soil set's soils: how many, soil i's name, the name of the soil-contact model it uses,
  * and whether that model is rigid ground (Coulomb contact in the multibody step). NULL / -1
  * for an index out of range; a NULL set has no soil */
-int sim_soils_count(const SimSoilSet *set);
-const char *sim_soils_name(const SimSoilSet *set, int i);
-const char *sim_soils_model(const SimSoilSet *set, int i);
-int sim_soils_rigid(const SimSoilSet *set, int i);
+int sim_soil_set_count(const SimSoilSet *set);
+const char *sim_soil_set_name(const SimSoilSet *set, int i);
+const char *sim_soil_set_model(const SimSoilSet *set, int i);
+int sim_soil_set_rigid(const SimSoilSet *set, int i);
 /* one slice of soil i by its model (soil_plugin.h), as the wheel contact asks for it; the
  * model's return code, -1 for an index out of range */
-int sim_soils_slice(const SimSoilSet *set, int i, const TerraSliceIn *in, TerraSliceOut *out);
+int sim_soil_set_slice(const SimSoilSet *set, int i, const TerraSliceIn *in, TerraSliceOut *out);
 
 /* ---- case assembly -------------------------------------------------------------------- */
 /* A case: a scenario (and variant), its soils with their models, and a rover, the overrides
@@ -328,7 +328,7 @@ void sim_case_explain_override(const SimCaseDef *def, const SimScenario *sc,
 typedef struct SimRunOptions {
   FILE *telemetry;        /* CSV stream, or NULL for none (metrics only) */
   int lock_passive;       /* passive joints held rigid (tests) */
-  const SimSoilSet *soils; /* the scenario's soils (sim_soils_load); required when it has one */
+  const SimSoilSet *soils; /* the scenario's soils (sim_soil_set_load); required when it has one */
   /* when not NULL and non-zero (a signal handler may set it), the run ends after the step
    * under way with outcome "interrupted", its last telemetry row complete */
   const volatile sig_atomic_t *stop;

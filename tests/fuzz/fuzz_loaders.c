@@ -12,7 +12,7 @@
 #include <string.h>
 
 #include "sim.h"
-#include "soil.h"
+#include "soil_file.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -69,9 +69,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   else check_message(err, sizeof err);
 
   err[0] = 0;
-  SimSoil soil;
-  if (sim_soil_load_text("fuzz.json", text, size, &soil, err, sizeof err) == 0) {
-    if (sim_soil_set(&soil, "phi_deg", 30, err, sizeof err) < 0) check_message(err, sizeof err);
+  SimSoilFile soil;
+  if (sim_soil_file_load_text("fuzz.json", text, size, &soil, err, sizeof err) == 0) {
+    if (sim_soil_file_set(&soil, "phi_deg", 30, err, sizeof err) < 0) check_message(err, sizeof err);
   } else {
     check_message(err, sizeof err);
   }

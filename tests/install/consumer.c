@@ -35,9 +35,9 @@ static int soft(const char *assets) {
   SimOutcome o = sim_run_to_end(run);
   printf("soft outcome %s, max sinkage %.5f m\n", sim_outcome_name(o),
          sim_run_metrics(run)->max_sinkage_m);
-  for (int i = 0; i < sim_soils_count(c.soils); i++)
-    printf("soil %s: model %s%s\n", sim_soils_name(c.soils, i), sim_soils_model(c.soils, i),
-           sim_soils_rigid(c.soils, i) ? " (rigid)" : "");
+  for (int i = 0; i < sim_soil_set_count(c.soils); i++)
+    printf("soil %s: model %s%s\n", sim_soil_set_name(c.soils, i), sim_soil_set_model(c.soils, i),
+           sim_soil_set_rigid(c.soils, i) ? " (rigid)" : "");
   int rc = (o == SIM_UNSTABLE || o == SIM_RUNNING) ? 1 : 0;
   sim_run_free(run);
   sim_case_free(&c);

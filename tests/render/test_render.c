@@ -38,8 +38,8 @@ static Case load(const char *scenario, double duration) {
   if (!c.rv) fprintf(stderr, "%s\n", err), exit(1);
   if (sim_scenario_soil(c.sc)[0]) {
     const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
-    SimSoilRequest req = {ROVERLAB_ASSETS_BUILD, dirs, NULL, NULL, 0, NULL, 0, NULL};
-    c.soils = sim_soils_load(c.sc, &req, err, sizeof err);
+    SimSoilSetRequest req = {ROVERLAB_ASSETS_BUILD, dirs, NULL, NULL, 0, NULL, 0, NULL};
+    c.soils = sim_soil_set_load(c.sc, &req, err, sizeof err);
     if (!c.soils) fprintf(stderr, "%s\n", err), exit(1);
   }
   SimRunOptions opt = {.soils = c.soils};
@@ -50,7 +50,7 @@ static Case load(const char *scenario, double duration) {
 
 static void unload(Case *c) {
   sim_run_free(c->run);
-  sim_soils_free(c->soils);
+  sim_soil_set_free(c->soils);
   sim_rover_free(c->rv);
   sim_scenario_free(c->sc);
 }

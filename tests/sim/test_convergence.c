@@ -34,7 +34,7 @@ static Result run(const char *name, double dt_share, int iter_factor, double cel
          cell_share, sim_outcome_name(m->outcome), out.distance, out.drift, out.power, out.ssm,
          out.slip, 1e3 * out.sink);
   sim_run_free(r);
-  sim_soils_free(ss);
+  sim_soil_set_free(ss);
   sim_rover_free(rv);
   sim_scenario_free(sc);
   return out;

@@ -25,7 +25,7 @@ static char *telemetry_for(const char *family, const char *scenario, double dura
   sim_run_to_end(run);
   sim_run_free(run);
   fclose(f);
-  sim_soils_free(soils);
+  sim_soil_set_free(soils);
   sim_scenario_free(sc);
   sim_rover_free(rv);
   return buf;

@@ -36,7 +36,7 @@ static Result run_at(const char *rover, const char *name, double dt) {
               m->force_angle_p05, m->mean_slip, m->max_sinkage_m};
   if (m->outcome == SIM_UNSTABLE) printf("    unstable: %s\n", m->reason);
   sim_run_free(run);
-  sim_soils_free(ss);
+  sim_soil_set_free(ss);
   sim_rover_free(rv);
   sim_scenario_free(sc);
   return r;

@@ -62,7 +62,7 @@ static void check(const char *family, const char *scenario, double skip_s) {
   }
   sim_run_free(run);
   fclose(f);
-  sim_soils_free(soils);
+  sim_soil_set_free(soils);
   sim_scenario_free(sc);
   sim_rover_free(rv);
 }

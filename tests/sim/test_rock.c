@@ -282,7 +282,7 @@ static void volume(void) {
   ENSURE(fabs(v1 - v0) <= 0.02 * moved); /* the 2 % */
   ENSURE(sim_run_metrics(run)->outcome != SIM_UNSTABLE);
   sim_run_free(run);
-  sim_soils_free(ss);
+  sim_soil_set_free(ss);
   sim_rover_free(rv);
   sim_scenario_free(st);
   sim_scenario_free(sc);

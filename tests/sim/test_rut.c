@@ -61,7 +61,7 @@ static void drive(const char *rover, double speed, double dt) {
     ENSURE(share[w] >= MIN_LOAD_SHARE);
   }
   sim_run_free(run);
-  sim_soils_free(ss);
+  sim_soil_set_free(ss);
   sim_rover_free(rv);
   sim_scenario_free(sc);
 }

@@ -79,7 +79,7 @@ static void check(const char *rover, const char *name) {
   ENSURE(m->outcome != SIM_UNSTABLE);
   ENSURE(worst <= allow);
   sim_run_free(run);
-  sim_soils_free(ss);
+  sim_soil_set_free(ss);
   sim_rover_free(rv);
   sim_scenario_free(sc);
 }
@@ -133,7 +133,7 @@ static void dem(void) {
   ENSURE(zmax > 0.08);          /* the wheel went over the ridge */
   ENSURE(m->outcome == SIM_COMPLETED);
   sim_run_free(run);
-  sim_soils_free(ss);
+  sim_soil_set_free(ss);
   sim_rover_free(rv);
   sim_scenario_free(sc);
   remove(csv);

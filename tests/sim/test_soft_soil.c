@@ -23,8 +23,8 @@ static void wheelbed(void) {
   const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
   char err[2048];
   for (int textbook = 1; textbook >= 0; textbook--) {
-    SimSoilRequest req = {ROVERLAB_ASSETS_BUILD, dirs, "lete_sand", NULL, textbook, NULL, 0, NULL};
-    SimSoilSet *ss = sim_soils_load(NULL, &req, err, sizeof err);
+    SimSoilSetRequest req = {ROVERLAB_ASSETS_BUILD, dirs, "lete_sand", NULL, textbook, NULL, 0, NULL};
+    SimSoilSet *ss = sim_soil_set_load(NULL, &req, err, sizeof err);
     ENSURE(ss != NULL);
     if (!ss) return;
     SimWheelBedSpec sp = sim_wheelbed_defaults();
@@ -48,7 +48,7 @@ static void wheelbed(void) {
       ENSURE_NEAR(p.fz_N / W, 1.0, 0.005);
       ENSURE_NEAR(p.slip_measured, slips[i], 0.01);
     }
-    sim_soils_free(ss);
+    sim_soil_set_free(ss);
   }
 }
 
@@ -97,7 +97,7 @@ static void rest(void) {
   printf("sum of wheel loads %.2f N, M g %.2f N\n", total, Mg);
   ENSURE_NEAR(total / Mg, 1.0, 0.005); /* static equilibrium, as on hard ground */
   sim_run_free(run);
-  sim_soils_free(ss);
+  sim_soil_set_free(ss);
   sim_rover_free(rv);
   sim_scenario_free(sc);
 }
@@ -139,7 +139,7 @@ static void multipass(void) {
   /* the rut is deeper behind the middle wheel than behind the front one: it does add */
   ENSURE(z[1] >= z[0]);
   sim_run_free(run);
-  sim_soils_free(ss);
+  sim_soil_set_free(ss);
   sim_rover_free(rv);
   sim_scenario_free(sc);
 }
@@ -163,7 +163,7 @@ static void volume(void) {
     /* 2 %: the bound; what remains is float rounding of the node heights */
     ENSURE(fabs(v1 - v0) <= 0.02 * moved);
     sim_run_free(run);
-    sim_soils_free(ss);
+    sim_soil_set_free(ss);
     sim_rover_free(rv);
     sim_scenario_free(sc);
   }
@@ -194,7 +194,7 @@ static void slope(void) {
      * in the mean) on the slopes it climbs */
     if (angles[i] > 0 && angles[i] <= 10) ENSURE_NEAR(m->traction_sum_N / Mg_sin, 1.0, 0.05);
     sim_run_free(run);
-    sim_soils_free(ss);
+    sim_soil_set_free(ss);
     sim_rover_free(rv);
     sim_scenario_free(sc);
   }
@@ -221,7 +221,7 @@ static void slope(void) {
      * and settling are in the mean) */
     ENSURE_NEAR(m->traction_sum_N / -Mg_sin, 1.0, 0.05);
     sim_run_free(run);
-    sim_soils_free(ss);
+    sim_soil_set_free(ss);
     sim_rover_free(rv);
     sim_scenario_free(sc);
   }
@@ -255,7 +255,7 @@ static void park_one(double yaw_rad, const char *how) {
   ENSURE(fabs(x1 - x0) < 0.005);
   ENSURE(sim_run_metrics(run)->outcome == SIM_COMPLETED);
   sim_run_free(run);
-  sim_soils_free(ss);
+  sim_soil_set_free(ss);
   sim_rover_free(rv);
   sim_scenario_free(sc);
 }
@@ -302,7 +302,7 @@ static void slope_sweep(void) {
     prev_slip = m->mean_slip;
     prev_sink = m->max_sinkage_m;
     sim_run_free(run);
-    sim_soils_free(ss);
+    sim_soil_set_free(ss);
     sim_rover_free(rv);
     sim_scenario_free(sc);
   }
@@ -332,7 +332,7 @@ static double rest_margin(const char *scenario, double slope_deg, double x_m) {
   ENSURE(m->outcome == SIM_COMPLETED);
   double v = m->static_stability_deg;
   sim_run_free(run);
-  sim_soils_free(ss);
+  sim_soil_set_free(ss);
   sim_rover_free(rv);
   sim_scenario_free(sc);
   return v;

@@ -5,17 +5,17 @@
 #include <string.h>
 
 #include "ensure.h"
-#include "soil.h"
+#include "soil_file.h"
 
 #define DEG (M_PI / 180.0)
 
 static const char *const k_files[] = {"lete_sand", "dry_sand", "clayey_soil", "lunar_nominal",
                                       "toyoura_sand", "mars_simulant", "hard"};
 
-static int load_asset(const char *name, SimSoil *s) {
+static int load_asset(const char *name, SimSoilFile *s) {
   char path[1024], err[2048];
   snprintf(path, sizeof path, "%s/soils/%s.json", ROVERLAB_ASSETS_BUILD, name);
-  if (sim_soil_load(path, s, err, sizeof err)) {
+  if (sim_soil_file_load(path, s, err, sizeof err)) {
     fprintf(stderr, "cannot load %s: %s\n", path, err);
     return -1;
   }
@@ -25,13 +25,13 @@ static int load_asset(const char *name, SimSoil *s) {
 /* every soil file loads, with its name, SI values and struct size */
 static void test_files(void) {
   for (size_t i = 0; i < sizeof k_files / sizeof k_files[0]; i++) {
-    SimSoil s;
+    SimSoilFile s;
     ENSURE(load_asset(k_files[i], &s) == 0);
     ENSURE(strcmp(s.name, k_files[i]) == 0);
     ENSURE(s.soil.struct_size == sizeof(TerraSoil));
     ENSURE(strstr(s.file, k_files[i]) != NULL);
   }
-  SimSoil s;
+  SimSoilFile s;
   /* LETE sand: N, Pa and radians; Ky and mu from their defaults; no unloading stiffness */
   if (load_asset("lete_sand", &s) == 0) {
     ENSURE(strcmp(s.model, "bekker_wong") == 0);
@@ -106,10 +106,10 @@ static void make_text(char *buf, size_t size, const char *top, const char *key, 
  * left as it was */
 static void expect_bad(int line, const char *text, const char *path, const char *p1,
                        const char *p2) {
-  SimSoil s;
+  SimSoilFile s;
   memset(&s, 0x5a, sizeof s);
   char err[1024] = "";
-  int rc = sim_soil_load_text("bad.json", text, strlen(text), &s, err, sizeof err);
+  int rc = sim_soil_file_load_text("bad.json", text, strlen(text), &s, err, sizeof err);
   char want[300];
   snprintf(want, sizeof want, "bad.json: %s: ", path);
   int ok = rc == -1 && strncmp(err, want, strlen(want)) == 0 && (!p1 || strstr(err, p1)) &&
@@ -132,9 +132,9 @@ static void test_bad_texts(void) {
   char text[4096];
   /* the base text itself is fine */
   make_text(text, sizeof text, NULL, NULL, NULL);
-  SimSoil s;
+  SimSoilFile s;
   char err[1024] = "";
-  ENSURE(sim_soil_load_text("ok.json", text, strlen(text), &s, err, sizeof err) == 0);
+  ENSURE(sim_soil_file_load_text("ok.json", text, strlen(text), &s, err, sizeof err) == 0);
   if (err[0]) fprintf(stderr, "%s\n", err);
 
   BAD_PARAM("kc", "{\"value\": -5, \"unit\": \"N/m^(n+1)\", \"source\": \"t\"}",
@@ -241,60 +241,60 @@ static void test_bad_texts(void) {
   /* a rigid soil needs only mu */
   m = "{\"name\": \"r\", \"model\": \"rigid\", \"parameters\": {\"mu\": {\"value\": 0.5, "
       "\"unit\": \"-\", \"source\": \"t\"}}}";
-  ENSURE(sim_soil_load_text("r.json", m, strlen(m), &s, err, sizeof err) == 0);
+  ENSURE(sim_soil_file_load_text("r.json", m, strlen(m), &s, err, sizeof err) == 0);
   ENSURE_NEAR(s.soil.mu, 0.5, 0);
   /* a missing file */
-  ENSURE(sim_soil_load("/nonexistent/soil.json", &s, err, sizeof err) == -1);
+  ENSURE(sim_soil_file_load("/nonexistent/soil.json", &s, err, sizeof err) == -1);
   ENSURE(strstr(err, "/nonexistent/soil.json: $: cannot open") == err);
 }
 
 /* overrides by name, in file units, with the file's checks */
 static void test_set(void) {
-  SimSoil s;
+  SimSoilFile s;
   char err[512];
   if (load_asset("lete_sand", &s)) {
     ensure_failures++;
     return;
   }
-  SimSoil before = s;
+  SimSoilFile before = s;
   err[0] = 0;
-  ENSURE(sim_soil_set(&s, "phi_deg", 100, err, sizeof err) == -1);
+  ENSURE(sim_soil_file_set(&s, "phi_deg", 100, err, sizeof err) == -1);
   printf("set: %s\n", err);
   ENSURE(strstr(err, "soil lete_sand: --set phi_deg=100: expected") == err);
   ENSURE(strstr(err, "(0, 90)") != NULL);
   ENSURE(memcmp(&s, &before, sizeof s) == 0);
-  ENSURE(sim_soil_set(&s, "kc", -1, err, sizeof err) == -1);
+  ENSURE(sim_soil_file_set(&s, "kc", -1, err, sizeof err) == -1);
   ENSURE(strstr(err, "soil lete_sand: --set kc=-1: expected kc >= 0") == err);
-  ENSURE(sim_soil_set(&s, "a1", 0.6, err, sizeof err) == -1);
+  ENSURE(sim_soil_file_set(&s, "a1", 0.6, err, sizeof err) == -1);
   ENSURE(strstr(err, "a0 + a1 <= 1") != NULL);
-  ENSURE(sim_soil_set(&s, "n1", 0.2, err, sizeof err) == -1);
+  ENSURE(sim_soil_file_set(&s, "n1", 0.2, err, sizeof err) == -1);
   ENSURE(strstr(err, "\"ding\"") != NULL);
-  ENSURE(sim_soil_set(&s, "n", NAN, err, sizeof err) == -1);
+  ENSURE(sim_soil_file_set(&s, "n", NAN, err, sizeof err) == -1);
   ENSURE(strstr(err, "finite") != NULL);
-  ENSURE(sim_soil_set(&s, "nope", 1, err, sizeof err) == 0);
+  ENSURE(sim_soil_file_set(&s, "nope", 1, err, sizeof err) == 0);
   ENSURE(memcmp(&s, &before, sizeof s) == 0);
   /* applied in file units; Ky and mu follow their defaults */
-  ENSURE(sim_soil_set(&s, "phi_deg", 35, err, sizeof err) == 1);
+  ENSURE(sim_soil_file_set(&s, "phi_deg", 35, err, sizeof err) == 1);
   ENSURE_NEAR(s.soil.phi_rad, 35 * DEG, 1e-12);
   ENSURE_NEAR(s.soil.mu, tan(35 * DEG), 1e-12);
-  ENSURE(sim_soil_set(&s, "K", 0.02, err, sizeof err) == 1);
+  ENSURE(sim_soil_file_set(&s, "K", 0.02, err, sizeof err) == 1);
   ENSURE_NEAR(s.soil.K_m, 0.02, 0);
   ENSURE_NEAR(s.soil.Ky_m, 0.02, 0);
-  ENSURE(sim_soil_set(&s, "kphi", 1e6, err, sizeof err) == 1);
+  ENSURE(sim_soil_file_set(&s, "kphi", 1e6, err, sizeof err) == 1);
   ENSURE_NEAR(s.soil.kphi, 1e6, 0);
-  ENSURE(sim_soil_set(&s, "mu", 0.7, err, sizeof err) == 1);
-  ENSURE(sim_soil_set(&s, "phi_deg", 30, err, sizeof err) == 1);
+  ENSURE(sim_soil_file_set(&s, "mu", 0.7, err, sizeof err) == 1);
+  ENSURE(sim_soil_file_set(&s, "phi_deg", 30, err, sizeof err) == 1);
   ENSURE_NEAR(s.soil.mu, 0.7, 0);
   /* Toyoura's Ky is its own */
   if (load_asset("toyoura_sand", &s) == 0) {
-    ENSURE(sim_soil_set(&s, "K", 0.05, err, sizeof err) == 1);
+    ENSURE(sim_soil_file_set(&s, "K", 0.05, err, sizeof err) == 1);
     ENSURE_NEAR(s.soil.Ky_m, 0.013, 0);
   }
   /* every name listed is accepted */
   int n = 0;
-  for (const char *const *p = sim_soil_param_names(); *p; p++, n++) {
+  for (const char *const *p = sim_soil_file_param_names(); *p; p++, n++) {
     if (load_asset("lete_sand", &s)) break;
-    int rc = sim_soil_set(&s, *p, 0.1, err, sizeof err);
+    int rc = sim_soil_file_set(&s, *p, 0.1, err, sizeof err);
     ENSURE(rc == 1 || (rc == -1 && strcmp(*p, "n1") == 0));
   }
   ENSURE(n == 14);

@@ -87,7 +87,7 @@ static double soak(const SimRover *rv, const char *soil) {
   ENSURE(share < MAX_WARNING_SHARE);
   ENSURE(isfinite(m->max_sinkage_m) && isfinite(m->mean_slip));
   sim_run_free(run);
-  sim_soils_free(soils);
+  sim_soil_set_free(soils);
   sim_scenario_free(sc);
   return wall;
 }

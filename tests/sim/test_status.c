@@ -51,8 +51,8 @@ int main(void) {
   }
   ENSURE(sim_rover_load_status("/nonexistent/r.json", NULL, 0, &st, err, sizeof err) == NULL);
   ENSURE(st == SIM_EIO);
-  SimSoilRequest req = {ROVERLAB_ASSETS_BUILD, NULL, "no_such_soil", NULL, 0, NULL, 0, NULL};
-  ENSURE(sim_soils_load_status(NULL, &req, &st, err, sizeof err) == NULL);
+  SimSoilSetRequest req = {ROVERLAB_ASSETS_BUILD, NULL, "no_such_soil", NULL, 0, NULL, 0, NULL};
+  ENSURE(sim_soil_set_load_status(NULL, &req, &st, err, sizeof err) == NULL);
   ENSURE(st == SIM_EBADINPUT);
 
   ENSURE(strcmp(sim_status_name(SIM_OK), "ok") == 0);

@@ -39,10 +39,10 @@ static TerraWheelIn wheel_in(double r, double b) {
 static SimSoilSet *soil(const char *name, int textbook, const SimOverride *ovr, int novr) {
   char err[2048], buf[4096];
   const char *dirs[16];
-  terra_model_search_path(ROVERLAB_PLUGINS_BUILD, buf, sizeof buf, dirs, 16);
+  terra_plugin_search_path(ROVERLAB_PLUGINS_BUILD, buf, sizeof buf, dirs, 16);
   int used[8] = {0};
-  SimSoilRequest req = {ROVERLAB_ASSETS_BUILD, dirs, name, NULL, textbook, ovr, novr, used};
-  SimSoilSet *ss = sim_soils_load(NULL, &req, err, sizeof err);
+  SimSoilSetRequest req = {ROVERLAB_ASSETS_BUILD, dirs, name, NULL, textbook, ovr, novr, used};
+  SimSoilSet *ss = sim_soil_set_load(NULL, &req, err, sizeof err);
   if (!ss) {
     fprintf(stderr, "cannot load soil %s: %s\n", name, err);
     exit(1);
@@ -86,7 +86,7 @@ static void textbook(int print) {
   for (int k = 0; k < NSOIL; k++) {
     SimSoilSet *ss = soil(k_soils[k], 1, NULL, 0);
     if (print) printf("  { /* %s */\n", k_soils[k]);
-    fprintf(stderr, "%s: %s\n", k_soils[k], ss->model[0].path);
+    fprintf(stderr, "%s: %s\n", k_soils[k], ss->plugin[0].path);
     for (int i = 0; i < NSLIP; i++) {
       double slip = 0.1 * i;
       TerraSteady st = steady(ss, 0.15, 0.10, 100, slip);
@@ -105,7 +105,7 @@ static void textbook(int print) {
                 k_soils[k], slip, got.sinkage, w->sinkage, got.dp, w->dp, got.torque, w->torque);
     }
     if (print) printf("  },\n");
-    sim_soils_free(ss);
+    sim_soil_set_free(ss);
   }
   if (print) {
     printf("};\n");
@@ -126,7 +126,7 @@ static void locked(void) {
   const char *names[] = {"lete_sand", "toyoura_sand", "lunar_nominal"};
   for (int k = 0; k < 3; k++) {
     SimSoilSet *ss = soil(names[k], 1, NULL, 0);
-    const TerraSoilEntry *e = &ss->table.e[0];
+    const TerraSoilTableEntry *e = &ss->table.e[0];
     TerraSliceIn in;
     memset(&in, 0, sizeof in);
     in.struct_size = sizeof in;
@@ -153,7 +153,7 @@ static void locked(void) {
       ENSURE_NEAR(ratio, 1.0, 0.005);
       ENSURE_NEAR(op.torque_Nm, om.torque_Nm, 1e-6 * fabs(o.torque_Nm));
     }
-    sim_soils_free(ss);
+    sim_soil_set_free(ss);
   }
 }
 
@@ -194,9 +194,9 @@ static void skid(void) {
       ENSURE(z > z_prev);
       z_prev = z;
     }
-    sim_soils_free(son);
-    sim_soils_free(soff);
-    sim_soils_free(snone);
+    sim_soil_set_free(son);
+    sim_soil_set_free(soff);
+    sim_soil_set_free(snone);
   }
 }
 
@@ -224,8 +224,8 @@ static void scale(void) {
       ENSURE_NEAR(z / z0, lyasko(s), 0.05 * lyasko(s));
     }
   }
-  sim_soils_free(son);
-  sim_soils_free(snone);
+  sim_soil_set_free(son);
+  sim_soil_set_free(snone);
 }
 
 /* ---- the stress peak at high slip ---------------------------------------------------------------- */
@@ -258,8 +258,8 @@ static void peak(void) {
     if (strcmp(k_soils[k], "lunar_nominal") == 0 || strcmp(k_soils[k], "dry_sand") == 0 ||
         strcmp(k_soils[k], "mars_simulant") == 0)
       ENSURE(!rises_l);
-    sim_soils_free(sh);
-    sim_soils_free(sl);
+    sim_soil_set_free(sh);
+    sim_soil_set_free(sl);
   }
   /* with every default on: DP/W at 0.9 stays positive where it is positive at 0.5 (Lyasko's
    * sinkage, 3.45 times at 0.9, pulled dry sand to -0.079 with the straight-line law) */
@@ -271,7 +271,7 @@ static void peak(void) {
     printf("%-13s defaults: DP/W %.4f at 0.5, %.4f at 0.9%s\n", k_soils[k], d5, d9,
            ok9 ? "" : " (buried past the axle at 0.9: no steady state)");
     if (ok5 && d5 > 0) ENSURE(ok9 && d9 > 0);
-    sim_soils_free(ss);
+    sim_soil_set_free(ss);
   }
 }
 
@@ -308,8 +308,8 @@ static void warnings(void) {
   sp.gap_tolerance = 10;
   ENSURE(sim_wheelbed_run(&sp, lete, 0.3, &p, err, sizeof err) == 0);
   ENSURE(p.flags == 0);
-  sim_soils_free(lete);
-  sim_soils_free(dry);
+  sim_soil_set_free(lete);
+  sim_soil_set_free(dry);
 }
 
 int main(int argc, char **argv) {

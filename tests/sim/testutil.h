@@ -33,9 +33,9 @@ static inline SimSoilSet *tu_soils(const SimScenario *sc, int textbook) {
   if (!sim_scenario_soil(sc)[0]) return NULL;
   char err[2048];
   const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
-  SimSoilRequest req = {ROVERLAB_ASSETS_BUILD, dirs, NULL, sim_scenario_model(sc), textbook,
+  SimSoilSetRequest req = {ROVERLAB_ASSETS_BUILD, dirs, NULL, sim_scenario_model(sc), textbook,
                         NULL, 0, NULL};
-  SimSoilSet *ss = sim_soils_load(sc, &req, err, sizeof err);
+  SimSoilSet *ss = sim_soil_set_load(sc, &req, err, sizeof err);
   if (!ss) {
     fprintf(stderr, "cannot load the soils of %s: %s\n", sim_scenario_name(sc), err);
     exit(1);

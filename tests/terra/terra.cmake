@@ -1,4 +1,4 @@
-# terra.cmake - soil-contact models and their plugin host (plugins/, terra/soil_model.c).
+# terra.cmake - soil-contact models and their plugin host (plugins/, terra/plugin_host.c).
 # Included from tests/CMakeLists.txt. The tests load the built plugins from
 # ROVERLAB_PLUGINS_BUILD, so each depends on the plugin targets.
 set(ROVERLAB_TEST_PLUGINS rigid bekker_wong bekker_closed)

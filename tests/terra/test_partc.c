@@ -1,6 +1,6 @@
 /* test_partc.c - REFERENCES.md Part C (the independent checks a soil model can be held to), run
  * through the plugins' own code: bekker_wong and bekker_closed are loaded from the build's
- * plugin folder by the host (terra/soil_model.c) and evaluated on whole wheels (one slice of
+ * plugin folder by the host (terra/plugin_host.c) and evaluated on whole wheels (one slice of
  * width b). The vertical balance fz(theta1) = W is solved here by bisection on theta1.
  *
  * Wheel r = 0.15 m, b = 0.10 m, W = 100 N (REFERENCES Part C); LETE sand (Wong TGV Tab. 2.3);
@@ -11,7 +11,7 @@
 #include <string.h>
 
 #include "ensure.h"
-#include "soil_model.h"
+#include "plugin_host.h"
 
 #define R_M 0.15    /* wheel radius [m] */
 #define B_M 0.10    /* wheel width [m] */
@@ -78,7 +78,7 @@ static TerraSliceIn wheel(double th1, double slip, double tan_beta) {
   return in;
 }
 
-static TerraSliceOut eval(const TerraModel *tm, const TerraSoil *soil, const double *param,
+static TerraSliceOut eval(const TerraPlugin *tm, const TerraSoil *soil, const double *param,
                           double th1, double slip, double tan_beta) {
   TerraSliceIn in = wheel(th1, slip, tan_beta);
   in.sidewall = tan_beta >= 0 ? 1 : -1; /* one slice: it carries the leading side face */
@@ -90,7 +90,7 @@ static TerraSliceOut eval(const TerraModel *tm, const TerraSoil *soil, const dou
 }
 
 /* the entry angle where fz = W, by bisection on (0, pi/2]; fz rises with theta1 */
-static double solve_theta1(const TerraModel *tm, const TerraSoil *soil, const double *param,
+static double solve_theta1(const TerraPlugin *tm, const TerraSoil *soil, const double *param,
                            double W, double slip, TerraSliceOut *out) {
   double lo = 0, hi = 0.5 * M_PI;
   if (!(eval(tm, soil, param, hi, slip, 0).fz_N >= W)) {
@@ -129,10 +129,10 @@ static double exact_z(const TerraSoil *s, double W) {
   return pow(W / exact_coef(s), 1 / (s->n + 0.5));
 }
 
-static void open_model(TerraModel *tm, const char *name) {
+static void open_model(TerraPlugin *tm, const char *name) {
   const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
   char err[1024];
-  if (terra_model_open(tm, name, dirs, err, sizeof err)) {
+  if (terra_plugin_open(tm, name, dirs, err, sizeof err)) {
     fprintf(stderr, "%s\n", err);
     exit(EXIT_FAILURE);
   }
@@ -140,7 +140,7 @@ static void open_model(TerraModel *tm, const char *name) {
 }
 
 /* ---- Bekker limit and compaction resistance ------------------------------------------------ */
-static void check_bekker_limit(const TerraModel *bw) {
+static void check_bekker_limit(const TerraPlugin *bw) {
   printf("\n# Bekker limit (a0 = a1 = 0, no shear, exit angle 0)\n");
   const double ns[3] = {0.79, 1.0, 0.5};
   /* the closed forms' ratio z0 / z_exact at equal load: REFERENCES Part C says identical at
@@ -182,7 +182,7 @@ static void check_bekker_limit(const TerraModel *bw) {
 }
 
 /* ---- drawbar pull rises with slip, T/r >= DP ----------------------------------------------- */
-static void check_monotone(const TerraModel *tm, const TerraSoil *s, const double *param) {
+static void check_monotone(const TerraPlugin *tm, const TerraSoil *s, const double *param) {
   printf("\n# %s: drawbar pull and torque vs slip at W = %.0f N (theta1 re-solved)\n",
          tm->m->name, W_N);
   printf("  slip   z [mm]   DP [N]   T/r [N]   DP/W\n");
@@ -200,7 +200,7 @@ static void check_monotone(const TerraModel *tm, const TerraSoil *s, const doubl
 }
 
 /* ---- full Wong-Reece at zero slip sinks 1.13-1.30 x z0 ------------------------------------- */
-static double zero_slip_ratio(const TerraModel *bw, const char *name, const TerraSoil *s) {
+static double zero_slip_ratio(const TerraPlugin *bw, const char *name, const TerraSoil *s) {
   double z = sinkage(solve_theta1(bw, s, k_textbook, W_N, 0, NULL));
   double z0 = bekker_z0(s, W_N);
   printf("%s: Wong-Reece z %.3f mm at s = 0, Bekker z0 %.3f mm, ratio %.4f\n", name, 1e3 * z,
@@ -209,7 +209,7 @@ static double zero_slip_ratio(const TerraModel *bw, const char *name, const Terr
 }
 
 /* ---- analytic derivatives vs central differences ------------------------------------------- */
-static void check_derivs(const TerraModel *tm, const char *what, const TerraSoil *s,
+static void check_derivs(const TerraPlugin *tm, const char *what, const TerraSoil *s,
                          const double *param, double slip, double tb, double tol) {
   double th1 = solve_theta1(tm, s, param, W_N, slip, NULL);
   const double h = 1e-5; /* central difference: truncation O(h^2), rounding ~1e-16/h */
@@ -230,7 +230,7 @@ static void check_derivs(const TerraModel *tm, const char *what, const TerraSoil
 }
 
 /* ---- bekker_closed is Bekker's z0 -------------------------------------------------------- */
-static void check_closed(const TerraModel *bc, const TerraSoil *s) {
+static void check_closed(const TerraPlugin *bc, const TerraSoil *s) {
   printf("\n# bekker_closed: sinkage at W = %.0f N against Bekker's z0\n", W_N);
   double z0 = bekker_z0(s, W_N);
   const double slips[4] = {0, 0.2, 0.5, -0.3};
@@ -247,7 +247,7 @@ static void check_closed(const TerraModel *bc, const TerraSoil *s) {
 }
 
 /* ---- finite everywhere, degenerate only when buried past the axle -------------------------- */
-static void sweep(const TerraModel *tm, const TerraSoil *s, const double *param, int multipass,
+static void sweep(const TerraPlugin *tm, const TerraSoil *s, const double *param, int multipass,
                   const char *what) {
   long count = 0, bad = 0, degenerate = 0, wrong_rc = 0;
   for (int i = 0; i <= 64; i++) {
@@ -293,7 +293,7 @@ static void sweep(const TerraModel *tm, const TerraSoil *s, const double *param,
 }
 
 int main(void) {
-  TerraModel bw, bc;
+  TerraPlugin bw, bc;
   open_model(&bw, "bekker_wong");
   open_model(&bc, "bekker_closed");
   ENSURE(bw.m->nparam == 8 && terra_model_param_index(bw.m, "quad_points") == 0 &&
@@ -350,7 +350,7 @@ int main(void) {
   sweep(&bc, &lete, NULL, 0, "virgin soil");
   sweep(&bc, &lete, NULL, 1, "multi-pass");
 
-  terra_model_close(&bw);
-  terra_model_close(&bc);
+  terra_plugin_close(&bw);
+  terra_plugin_close(&bc);
   return ENSURE_DONE();
 }

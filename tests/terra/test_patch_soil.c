@@ -74,8 +74,8 @@ static int same(const Trace *a, const Trace *b) { return memcmp(a, b, sizeof *a)
 int main(void) {
   const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
   char err[1024];
-  TerraModel bw;
-  ENSURE(terra_model_open(&bw, "bekker_wong", dirs, err, sizeof err) == 0);
+  TerraPlugin bw;
+  ENSURE(terra_plugin_open(&bw, "bekker_wong", dirs, err, sizeof err) == 0);
   if (!bw.m) {
     fprintf(stderr, "%s\n", err);
     return ENSURE_DONE();
@@ -124,6 +124,6 @@ int main(void) {
   ENSURE(fabs(b[0]) > 0 && fabs(b[2]) > 0);
   terra_hf_free(hf1);
   terra_hf_free(hf2);
-  terra_model_close(&bw);
+  terra_plugin_close(&bw);
   return ENSURE_DONE();
 }

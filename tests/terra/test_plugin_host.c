@@ -1,7 +1,7 @@
-/* test_plugin_host.c - the soil-model plugin host (terra/soil_model.c): the built-in plugins
+/* test_plugin_host.c - the soil-model plugin host (terra/plugin_host.c): the built-in plugins
  * load with their names, flags and parameter tables; a plugin of another ABI version is
  * refused with a message naming the versions; a missing name lists the folders searched;
- * terra_model_list reports every plugin; ROVERLAB_PLUGIN_PATH is searched before the built-in
+ * terra_plugin_list reports every plugin; ROVERLAB_PLUGIN_PATH is searched before the built-in
  * folder.
  *
  *   test_plugin_host                 the checks above
@@ -16,7 +16,7 @@
 
 #include "ensure.h"
 #include "heightfield.h"
-#include "soil_model.h"
+#include "plugin_host.h"
 #include "wheel_soil.h"
 
 #ifndef ROVERLAB_OLD_PLUGINS
@@ -68,9 +68,9 @@ static TerraSliceIn slice_in(double th1, double slip, double tan_beta) {
 static void check_builtin(void) {
   const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
   char err[1024] = "";
-  TerraModel tm;
+  TerraPlugin tm;
 
-  ENSURE(terra_model_open(&tm, "rigid", dirs, err, sizeof err) == 0);
+  ENSURE(terra_plugin_open(&tm, "rigid", dirs, err, sizeof err) == 0);
   if (tm.m) {
     printf("rigid: %s (%s), flags %u, %d parameters\n", tm.path, tm.m->summary,
            (unsigned)tm.m->flags, (int)tm.m->nparam);
@@ -79,13 +79,13 @@ static void check_builtin(void) {
     ENSURE(tm.m->struct_size == sizeof(TerraSoilModel));
     ENSURE(tm.m->flags & TERRA_MODEL_RIGID);
     ENSURE(tm.m->slice == NULL && tm.m->nparam == 0);
-    terra_model_close(&tm);
+    terra_plugin_close(&tm);
     ENSURE(tm.dl == NULL && tm.m == NULL);
   } else {
     fprintf(stderr, "%s\n", err);
   }
 
-  ENSURE(terra_model_open(&tm, "bekker_wong", dirs, err, sizeof err) == 0);
+  ENSURE(terra_plugin_open(&tm, "bekker_wong", dirs, err, sizeof err) == 0);
   if (tm.m) {
     const TerraSoilModel *m = tm.m;
     printf("bekker_wong: %s, flags %u, %d parameters:", tm.path, (unsigned)m->flags,
@@ -120,12 +120,12 @@ static void check_builtin(void) {
     printf("  slice at theta1 0.2 rad, s 0.2: fz %.2f N, fx %.2f N, torque %.3f N m\n", out.fz_N,
            out.fx_N, out.torque_Nm);
     ENSURE(out.fz_N > 0 && out.torque_Nm > 0);
-    terra_model_close(&tm);
+    terra_plugin_close(&tm);
   } else {
     fprintf(stderr, "%s\n", err);
   }
 
-  ENSURE(terra_model_open(&tm, "bekker_closed", dirs, err, sizeof err) == 0);
+  ENSURE(terra_plugin_open(&tm, "bekker_closed", dirs, err, sizeof err) == 0);
   if (tm.m) {
     printf("bekker_closed: %s (%s), flags %u, %d parameters\n", tm.path, tm.m->summary,
            (unsigned)tm.m->flags, (int)tm.m->nparam);
@@ -133,7 +133,7 @@ static void check_builtin(void) {
     ENSURE(tm.m->abi_version == TERRA_SOIL_ABI_VERSION);
     ENSURE(!(tm.m->flags & TERRA_MODEL_RIGID) && tm.m->slice != NULL);
     ENSURE(tm.m->nparam == 0 && tm.m->summary && *tm.m->summary);
-    terra_model_close(&tm);
+    terra_plugin_close(&tm);
   } else {
     fprintf(stderr, "%s\n", err);
   }
@@ -143,8 +143,8 @@ static void check_builtin(void) {
 static void check_bad_abi(void) {
   const char *dirs[] = {ROVERLAB_BAD_PLUGINS, NULL};
   char err[1024] = "", want[128];
-  TerraModel tm;
-  ENSURE(terra_model_open(&tm, "bad_abi", dirs, err, sizeof err) == -1);
+  TerraPlugin tm;
+  ENSURE(terra_plugin_open(&tm, "bad_abi", dirs, err, sizeof err) == -1);
   printf("bad_abi: %s\n", err);
   ENSURE(tm.dl == NULL && tm.m == NULL);
   snprintf(want, sizeof want, "ABI version %u", TERRA_SOIL_ABI_VERSION + 1u);
@@ -154,7 +154,7 @@ static void check_bad_abi(void) {
   ENSURE(contains(err, "refused") && contains(err, "/bad_abi.so"));
   /* the fixture stays out of the normal plugin folder */
   const char *normal[] = {ROVERLAB_PLUGINS_BUILD, NULL};
-  ENSURE(terra_model_open(&tm, "bad_abi", normal, err, sizeof err) == -1);
+  ENSURE(terra_plugin_open(&tm, "bad_abi", normal, err, sizeof err) == -1);
   ENSURE(contains(err, "searched"));
 }
 
@@ -162,22 +162,22 @@ static void check_bad_abi(void) {
 static void check_missing(void) {
   const char *dirs[] = {ROVERLAB_BAD_PLUGINS, ROVERLAB_PLUGINS_BUILD, NULL};
   char err[2048] = "";
-  TerraModel tm;
-  ENSURE(terra_model_open(&tm, "no_such_model", dirs, err, sizeof err) == -1);
+  TerraPlugin tm;
+  ENSURE(terra_plugin_open(&tm, "no_such_model", dirs, err, sizeof err) == -1);
   printf("missing: %s\n", err);
   ENSURE(contains(err, "no_such_model.so") && contains(err, "searched"));
   ENSURE(contains(err, ROVERLAB_BAD_PLUGINS) && contains(err, ROVERLAB_PLUGINS_BUILD));
   ENSURE(contains(err, "ROVERLAB_PLUGIN_PATH"));
   /* a path is not a name */
-  ENSURE(terra_model_open(&tm, "../plugins/rigid", dirs, err, sizeof err) == -1);
+  ENSURE(terra_plugin_open(&tm, "../plugins/rigid", dirs, err, sizeof err) == -1);
   printf("a path for a name: %s\n", err);
   ENSURE(contains(err, "expected a plugin name"));
   const char *none[] = {NULL};
-  ENSURE(terra_model_open(&tm, "rigid", none, err, sizeof err) == -1);
+  ENSURE(terra_plugin_open(&tm, "rigid", none, err, sizeof err) == -1);
   ENSURE(contains(err, "searched: none"));
 }
 
-/* ---- (d) terra_model_list ------------------------------------------------------------------ */
+/* ---- (d) terra_plugin_list ------------------------------------------------------------------ */
 typedef struct Listing {
   int n, ok_rigid, ok_bw, ok_bc, bad_abi_refused, unsorted;
   char last_dir[600], last_name[80];
@@ -205,8 +205,8 @@ static void check_list(void) {
   const char *dirs[] = {ROVERLAB_BAD_PLUGINS, ROVERLAB_PLUGINS_BUILD, NULL};
   Listing l;
   memset(&l, 0, sizeof l);
-  printf("terra_model_list:\n");
-  int n = terra_model_list(dirs, on_plugin, &l);
+  printf("terra_plugin_list:\n");
+  int n = terra_plugin_list(dirs, on_plugin, &l);
   printf("  %d plugins\n", n);
   ENSURE(n == l.n && n >= 4);
   ENSURE(l.ok_rigid && l.ok_bw && l.ok_bc && l.bad_abi_refused);
@@ -232,7 +232,7 @@ static void check_env_first(void) {
   setenv("ROVERLAB_PLUGIN_PATH", env, 1);
   char buf[2048];
   const char *dirs[8];
-  int n = terra_model_search_path(ROVERLAB_PLUGINS_BUILD, buf, sizeof buf, dirs, 8);
+  int n = terra_plugin_search_path(ROVERLAB_PLUGINS_BUILD, buf, sizeof buf, dirs, 8);
   printf("ROVERLAB_PLUGIN_PATH=%s: %d folders:", env, n);
   for (int i = 0; i < n; i++) printf(" %s", dirs[i]);
   printf("\n");
@@ -244,26 +244,26 @@ static void check_env_first(void) {
     ENSURE(dirs[3] == NULL);
 
     char err[1024] = "";
-    TerraModel tm;
-    ENSURE(terra_model_open(&tm, "rigid", dirs, err, sizeof err) == -1);
+    TerraPlugin tm;
+    ENSURE(terra_plugin_open(&tm, "rigid", dirs, err, sizeof err) == -1);
     printf("rigid through the path: %s\n", err);
     ENSURE(contains(err, link_path) && contains(err, "calls itself \"bekker_closed\""));
-    ENSURE(terra_model_open(&tm, "bad_abi", dirs, err, sizeof err) == -1);
+    ENSURE(terra_plugin_open(&tm, "bad_abi", dirs, err, sizeof err) == -1);
     ENSURE(contains(err, ROVERLAB_BAD_PLUGINS "/bad_abi.so") && contains(err, "ABI version"));
-    ENSURE(terra_model_open(&tm, "bekker_wong", dirs, err, sizeof err) == 0);
+    ENSURE(terra_plugin_open(&tm, "bekker_wong", dirs, err, sizeof err) == 0);
     if (tm.m) {
       printf("bekker_wong through the path: %s\n", tm.path);
       ENSURE(strcmp(tm.path, ROVERLAB_PLUGINS_BUILD "/bekker_wong.so") == 0);
-      terra_model_close(&tm);
+      terra_plugin_close(&tm);
     }
   }
 
   /* without it only the built-in folder is left */
   unsetenv("ROVERLAB_PLUGIN_PATH");
-  n = terra_model_search_path(ROVERLAB_PLUGINS_BUILD, buf, sizeof buf, dirs, 8);
+  n = terra_plugin_search_path(ROVERLAB_PLUGINS_BUILD, buf, sizeof buf, dirs, 8);
   ENSURE(n == 1 && strcmp(dirs[0], ROVERLAB_PLUGINS_BUILD) == 0 && dirs[1] == NULL);
   /* and no built-in folder at all: an empty list */
-  n = terra_model_search_path(NULL, buf, sizeof buf, dirs, 8);
+  n = terra_plugin_search_path(NULL, buf, sizeof buf, dirs, 8);
   ENSURE(n == 0 && dirs[0] == NULL);
 
   unlink(link_path);
@@ -312,8 +312,8 @@ static void press(const TerraSoilModel *m, const double *param, const double *z,
 static void check_old_abi(void) {
   const char *dirs[] = {ROVERLAB_OLD_PLUGINS, NULL};
   char err[1024] = "";
-  TerraModel tm;
-  ENSURE(terra_model_open(&tm, "abi_v1", dirs, err, sizeof err) == 0);
+  TerraPlugin tm;
+  ENSURE(terra_plugin_open(&tm, "abi_v1", dirs, err, sizeof err) == 0);
   if (!tm.m) {
     fprintf(stderr, "%s\n", err);
     return;
@@ -327,7 +327,7 @@ static void check_old_abi(void) {
   press(tm.m, NULL, z, 3, 0, fz);
   printf("abi_v1 wheel: fz %.2f, %.2f, %.2f N at 5, 10, 20 mm\n", fz[0], fz[1], fz[2]);
   ENSURE(fz[0] > 0 && fz[1] > fz[0] && fz[2] > fz[1]);
-  terra_model_close(&tm);
+  terra_plugin_close(&tm);
 }
 
 /* ---- the out-of-tree plugin ---------------------------------------------------------------- */
@@ -342,9 +342,9 @@ static int out_of_tree(void) {
   snprintf(first, sizeof first, "%.*s", (int)strcspn(env, ":"), env);
   char buf[2048], err[1024] = "";
   const char *dirs[8];
-  terra_model_search_path(ROVERLAB_PLUGINS_BUILD, buf, sizeof buf, dirs, 8);
-  TerraModel sb, bw;
-  if (terra_model_open(&sb, "scaled_bekker", dirs, err, sizeof err)) {
+  terra_plugin_search_path(ROVERLAB_PLUGINS_BUILD, buf, sizeof buf, dirs, 8);
+  TerraPlugin sb, bw;
+  if (terra_plugin_open(&sb, "scaled_bekker", dirs, err, sizeof err)) {
     fprintf(stderr, "%s\n", err);
     return EXIT_FAILURE;
   }
@@ -377,7 +377,7 @@ static int out_of_tree(void) {
    * n = 1 with the peak at the bottom and no shear, both integrate the same stress
    * k r (cos theta - cos theta1); 1e-6: 16 Gauss points integrate that smooth integrand to
    * ~1e-12, so this is rounding plus the closed form */
-  if (terra_model_open(&bw, "bekker_wong", dirs, err, sizeof err)) {
+  if (terra_plugin_open(&bw, "bekker_wong", dirs, err, sizeof err)) {
     fprintf(stderr, "%s\n", err);
     ENSURE(0);
   } else {
@@ -401,17 +401,17 @@ static int out_of_tree(void) {
            "fx %.6f N\n", os.fz_N, os.fx_N, ow.fz_N, ow.fx_N);
     ENSURE_NEAR(ow.fz_N / os.fz_N, 1.0, 1e-6);
     ENSURE_NEAR(ow.fx_N / os.fx_N, 1.0, 1e-6);
-    terra_model_close(&bw);
+    terra_plugin_close(&bw);
   }
-  terra_model_close(&sb);
+  terra_plugin_close(&sb);
 
   /* a model with its own memory, through the host's wheel contact: pressed to 20 mm, a wheel
    * raised to 15 mm is carried less than a fresh one there (the soil unloads along its
    * steeper line, here twice as stiff: p = k (20 - 2 x 5) mm, 2/3 of k 15 mm); started over,
    * it is a fresh wheel again, and the cache its init made survives the reset (the second
    * unloading equals the first) */
-  TerraModel mw;
-  if (terra_model_open(&mw, "memory_winkler", dirs, err, sizeof err)) {
+  TerraPlugin mw;
+  if (terra_plugin_open(&mw, "memory_winkler", dirs, err, sizeof err)) {
     fprintf(stderr, "%s\n", err);
     ENSURE(0);
     return ENSURE_DONE();
@@ -434,7 +434,7 @@ static int out_of_tree(void) {
   double z1[1] = {0.015}, f1[1];
   press(mw.m, ratio, z1, 1, 0, f1);
   ENSURE(memcmp(&f1[0], &fzm[0], sizeof fzm[0]) == 0);
-  terra_model_close(&mw);
+  terra_plugin_close(&mw);
   return ENSURE_DONE();
 }
 

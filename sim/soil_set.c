@@ -1,5 +1,5 @@
-/* soils.c - loading a scenario's soils and their models. */
-#include "soils.h"
+/* soil_set.c - loading a scenario's soils and their models. */
+#include "soil_set.h"
 
 #include <dirent.h>
 #include <math.h>
@@ -18,13 +18,13 @@ static const struct {
 } k_textbook[] = {{"rebound", 0},  {"slip_sinkage", 0}, {"bulldozing", 0}, {"grousers", 0},
                   {"skid_sinkage", 0}, {"peak_slip", 1}, {NULL, 0}};
 
-static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req,
+static int add_soil(SimSoilSet *set, const char *name, const SimSoilSetRequest *req,
                     const char *origin, char *err, size_t err_size);
 
 /* a soil named in a scenario file: a relative path is relative to that file's folder; origin
  * is the JSON path that names it */
 static int add_scenario_soil(SimSoilSet *set, const SimScenario *sc, const char *name,
-                             const SimSoilRequest *req, const char *path, char *err,
+                             const SimSoilSetRequest *req, const char *path, char *err,
                              size_t err_size) {
   char origin[600];
   if (path[0] == '$') snprintf(origin, sizeof origin, "%s: %s: value \"%s\"", sc->file, path, name);
@@ -69,7 +69,7 @@ static void list_soils(const char *assets_dir, char *buf, size_t size) {
   }
 }
 
-static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req,
+static int add_soil(SimSoilSet *set, const char *name, const SimSoilSetRequest *req,
                     const char *origin, char *err, size_t err_size) {
   for (int i = 0; i < set->n; i++)
     if (strcmp(set->soil[i].name, name) == 0 || strcmp(set->soil[i].file, name) == 0) return i;
@@ -80,7 +80,7 @@ static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req
   }
   int i = set->n;
   char path[600];
-  SimSoil *s = &set->soil[i];
+  SimSoilFile *s = &set->soil[i];
   sim_path_resolve(name, NULL, req->assets_dir, "soils", path, sizeof path);
   if (access(path, F_OK) != 0) {
     if (sim_path_is_name(name)) {
@@ -94,11 +94,11 @@ static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req
     }
     return -1;
   }
-  if (sim_soil_load_status(path, s, &set->status, err, err_size)) return -1;
+  if (sim_soil_file_load_status(path, s, &set->status, err, err_size)) return -1;
   const char *model = s->model;
   if (req->model && *req->model && strcmp(s->model, "rigid") != 0) model = req->model;
   char merr[1536];
-  if (terra_model_open(&set->model[i], model, req->plugin_dirs, merr, sizeof merr)) {
+  if (terra_plugin_open(&set->plugin[i], model, req->plugin_dirs, merr, sizeof merr)) {
     if (model == req->model)
       snprintf(err, err_size, "--model \"%s\": %s", model, merr);
     else
@@ -106,10 +106,10 @@ static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req
     return -1;
   }
   set->n++;
-  TerraSoilEntry *e = &set->table.e[i];
+  TerraSoilTableEntry *e = &set->table.e[i];
   memcpy(e->name, s->name, sizeof e->name);
   e->name[sizeof e->name - 1] = 0;
-  e->model = set->model[i].m;
+  e->model = set->plugin[i].m;
   terra_model_param_defaults(e->model, e->param);
   if (req->textbook)
     for (int k = 0; k_textbook[k].name; k++) {
@@ -118,7 +118,7 @@ static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req
     }
   /* overrides: soil parameters, then model parameters */
   for (int k = 0; k < req->novr; k++) {
-    int rc = sim_soil_set(s, req->ovr[k].name, req->ovr[k].value, err, err_size);
+    int rc = sim_soil_file_set(s, req->ovr[k].name, req->ovr[k].value, err, err_size);
     if (rc < 0) return -1;
     int pi = terra_model_param_index(e->model, req->ovr[k].name);
     if (pi >= 0) {
@@ -153,7 +153,7 @@ static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req
   return i;
 }
 
-SimSoilSet *sim_soils_load_status(const SimScenario *sc, const SimSoilRequest *req,
+SimSoilSet *sim_soil_set_load_status(const SimScenario *sc, const SimSoilSetRequest *req,
                                   SimStatus *status, char *err, size_t err_size) {
   SimStatus st_none;
   if (!status) status = &st_none;
@@ -190,39 +190,39 @@ SimSoilSet *sim_soils_load_status(const SimScenario *sc, const SimSoilRequest *r
   return set;
 fail:
   *status = set->status ? (SimStatus)set->status : SIM_EBADINPUT;
-  sim_soils_free(set);
+  sim_soil_set_free(set);
   return NULL;
 }
 
-SimSoilSet *sim_soils_load(const SimScenario *sc, const SimSoilRequest *req, char *err,
+SimSoilSet *sim_soil_set_load(const SimScenario *sc, const SimSoilSetRequest *req, char *err,
                            size_t err_size) {
-  return sim_soils_load_status(sc, req, NULL, err, err_size);
+  return sim_soil_set_load_status(sc, req, NULL, err, err_size);
 }
 
-void sim_soils_free(SimSoilSet *set) {
+void sim_soil_set_free(SimSoilSet *set) {
   if (!set) return;
   for (int i = 0; i < TERRA_MAX_SOILS; i++)
-    if (set->model[i].dl) terra_model_close(&set->model[i]);
+    if (set->plugin[i].dl) terra_plugin_close(&set->plugin[i]);
   free(set);
 }
 
-int sim_soils_count(const SimSoilSet *set) { return set ? set->n : 0; }
+int sim_soil_set_count(const SimSoilSet *set) { return set ? set->n : 0; }
 
-const char *sim_soils_name(const SimSoilSet *set, int i) {
+const char *sim_soil_set_name(const SimSoilSet *set, int i) {
   return set && i >= 0 && i < set->n ? set->soil[i].name : NULL;
 }
 
-const char *sim_soils_model(const SimSoilSet *set, int i) {
+const char *sim_soil_set_model(const SimSoilSet *set, int i) {
   return set && i >= 0 && i < set->n ? set->table.e[i].model->name : NULL;
 }
 
-int sim_soils_slice(const SimSoilSet *set, int i, const TerraSliceIn *in, TerraSliceOut *out) {
+int sim_soil_set_slice(const SimSoilSet *set, int i, const TerraSliceIn *in, TerraSliceOut *out) {
   if (!set || i < 0 || i >= set->n) return -1;
-  const TerraSoilEntry *e = &set->table.e[i];
+  const TerraSoilTableEntry *e = &set->table.e[i];
   return e->model->slice(&e->soil, e->param, in, out);
 }
 
-int sim_soils_rigid(const SimSoilSet *set, int i) {
+int sim_soil_set_rigid(const SimSoilSet *set, int i) {
   if (!set || i < 0 || i >= set->n) return -1;
   return (set->table.e[i].model->flags & TERRA_MODEL_RIGID) != 0;
 }

@@ -1,6 +1,6 @@
-/* soil_model.c - loading soil-contact plugins by name, with the ABI checks. */
+/* plugin_host.c - loading soil-contact plugins by name, with the ABI checks. */
 #define _GNU_SOURCE /* dladdr: where the library holding this code lies */
-#include "soil_model.h"
+#include "plugin_host.h"
 
 #include <dirent.h>
 #include <dlfcn.h>
@@ -9,9 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-int terra_model_installed_dir(char *buf, size_t buf_size) {
+int terra_plugin_installed_dir(char *buf, size_t buf_size) {
   Dl_info info;
-  if (!dladdr((void *)&terra_model_installed_dir, &info) || !info.dli_fname) return -1;
+  if (!dladdr((void *)&terra_plugin_installed_dir, &info) || !info.dli_fname) return -1;
   const char *slash = strrchr(info.dli_fname, '/');
   if (!slash) return -1;
   int n = snprintf(buf, buf_size, "%.*s/roverlab/plugins", (int)(slash - info.dli_fname),
@@ -21,11 +21,11 @@ int terra_model_installed_dir(char *buf, size_t buf_size) {
   return 0;
 }
 
-int terra_model_search_path(const char *builtin, char *buf, size_t buf_size, const char **dirs,
+int terra_plugin_search_path(const char *builtin, char *buf, size_t buf_size, const char **dirs,
                             int max) {
   /* without a folder of the caller's, the one installed beside the library */
   char installed[4096];
-  if (!builtin && terra_model_installed_dir(installed, sizeof installed) == 0) builtin = installed;
+  if (!builtin && terra_plugin_installed_dir(installed, sizeof installed) == 0) builtin = installed;
   int n = 0;
   size_t used = 0;
   const char *env = getenv("ROVERLAB_PLUGIN_PATH");
@@ -84,7 +84,7 @@ static const char *check_model(const TerraSoilModel *m, char *why, size_t size) 
   return NULL;
 }
 
-static int open_file(TerraModel *tm, const char *path, char *why, size_t size) {
+static int open_file(TerraPlugin *tm, const char *path, char *why, size_t size) {
   memset(tm, 0, sizeof *tm);
   void *dl = dlopen(path, RTLD_NOW | RTLD_LOCAL);
   if (!dl) {
@@ -114,7 +114,7 @@ static int open_file(TerraModel *tm, const char *path, char *why, size_t size) {
   return 0;
 }
 
-int terra_model_open(TerraModel *tm, const char *name, const char *const *dirs, char *err,
+int terra_plugin_open(TerraPlugin *tm, const char *name, const char *const *dirs, char *err,
                      size_t err_size) {
   memset(tm, 0, sizeof *tm);
   if (!name || !*name || strchr(name, '/') || strlen(name) > 64) {
@@ -142,7 +142,7 @@ int terra_model_open(TerraModel *tm, const char *name, const char *const *dirs, 
     if (strcmp(tm->m->name, name) != 0) {
       snprintf(err, err_size, "soil model \"%s\": %s: it calls itself \"%s\"", name, path,
                tm->m->name);
-      terra_model_close(tm);
+      terra_plugin_close(tm);
       return -1;
     }
     return 0;
@@ -153,7 +153,7 @@ int terra_model_open(TerraModel *tm, const char *name, const char *const *dirs, 
   return -1;
 }
 
-void terra_model_close(TerraModel *tm) {
+void terra_plugin_close(TerraPlugin *tm) {
   if (tm->dl) dlclose(tm->dl);
   memset(tm, 0, sizeof *tm);
 }
@@ -162,7 +162,7 @@ static int cmp_str(const void *a, const void *b) {
   return strcmp(*(const char *const *)a, *(const char *const *)b);
 }
 
-int terra_model_list(const char *const *dirs, TerraModelListFn cb, void *ud) {
+int terra_plugin_list(const char *const *dirs, TerraPluginListFn cb, void *ud) {
   enum { MAXN = 256 };
   char *seen[MAXN];
   int nseen = 0, count = 0;
@@ -189,12 +189,12 @@ int terra_model_list(const char *const *dirs, TerraModelListFn cb, void *ud) {
       seen[nseen++] = names[k];
       char path[600], why[512];
       snprintf(path, sizeof path, "%s/%s.so", dirs[i], names[k]);
-      TerraModel tm;
+      TerraPlugin tm;
       if (open_file(&tm, path, why, sizeof why)) {
         cb(ud, names[k], path, NULL, why);
       } else {
         cb(ud, names[k], path, tm.m, NULL);
-        terra_model_close(&tm);
+        terra_plugin_close(&tm);
       }
       count++;
     }

@@ -1,4 +1,4 @@
-/* soil_load.c - soil files (assets/soils/<name>.json) into TerraSoil, validated.
+/* soil_file.c - soil files (assets/soils/<name>.json) into TerraSoil, validated.
  *
  * File format (one JSON object; every key below is the whole set allowed, unknown keys are
  * errors, and a key may appear only once in an object):
@@ -43,7 +43,7 @@
  * (the rigid model does not read them). Joint checks: kc + kphi > 0 (soft models), and
  * a0 + a1 <= 1 (the peak-stress angle (a0 + a1 s) theta1 stays inside the contact).
  *
- * Overrides (sim_soil_set) use the same keys, file units and checks. Two defaults follow
+ * Overrides (sim_soil_file_set) use the same keys, file units and checks. Two defaults follow
  * their source when it is overridden: Ky follows K while the two are equal (Ky absent from
  * the file, or given equal), and mu follows tan(phi) while it equals tan(phi) (mu absent from
  * a soft soil's file). Messages: "<file>: <JSON path>: value <v>: expected ..." and
@@ -55,7 +55,7 @@
 
 #include "json_read.h"
 #include "sim.h"
-#include "soil.h"
+#include "soil_file.h"
 
 #define DEG (M_PI / 180.0)
 
@@ -107,7 +107,7 @@ static const char *const k_item_keys[] = {"value", "unit", "source", NULL};
 /* slip-sinkage names, indexed by TERRA_SLIP_SINKAGE_* */
 static const char *const k_slip_names[] = {"none", "lyasko", "ding", NULL};
 
-const char *const *sim_soil_param_names(void) { return k_param_names; }
+const char *const *sim_soil_file_param_names(void) { return k_param_names; }
 
 static double *field(TerraSoil *t, const SoilParam *d) {
   return (double *)(void *)((char *)t + d->offset);
@@ -231,7 +231,7 @@ static int valid_model(const char *m) {
 
 static int is_rigid(const char *model) { return strcmp(model, "rigid") == 0; }
 
-static int load_soil(SimJsonCtx *c, const cJSON *root, SimSoil *s) {
+static int load_soil(SimJsonCtx *c, const cJSON *root, SimSoilFile *s) {
   if (check_keys_once(c, root, "$", k_root_keys)) return -1;
   /* name: shown in messages, any printable text */
   if (sim_json_string(c, root, "name", "$", 1, NULL, s->name, sizeof s->name)) return -1;
@@ -318,10 +318,10 @@ static int load_soil(SimJsonCtx *c, const cJSON *root, SimSoil *s) {
   return 0;
 }
 
-static int finish(SimJsonCtx *c, cJSON *root, const char *name, SimSoil *out, int *status) {
+static int finish(SimJsonCtx *c, cJSON *root, const char *name, SimSoilFile *out, int *status) {
   int rc = -1;
   if (root) {
-    SimSoil s;
+    SimSoilFile s;
     memset(&s, 0, sizeof s);
     snprintf(s.file, sizeof s.file, "%s", name);
     rc = load_soil(c, root, &s);
@@ -332,31 +332,31 @@ static int finish(SimJsonCtx *c, cJSON *root, const char *name, SimSoil *out, in
   return rc ? -1 : 0;
 }
 
-int sim_soil_load_status(const char *path, SimSoil *out, int *status, char *err,
+int sim_soil_file_load_status(const char *path, SimSoilFile *out, int *status, char *err,
                          size_t err_size) {
   SimJsonCtx c = {path, err, err_size, 0};
   return finish(&c, sim_json_load_file(&c, path), path, out, status);
 }
 
-int sim_soil_load(const char *path, SimSoil *out, char *err, size_t err_size) {
-  return sim_soil_load_status(path, out, NULL, err, err_size);
+int sim_soil_file_load(const char *path, SimSoilFile *out, char *err, size_t err_size) {
+  return sim_soil_file_load_status(path, out, NULL, err, err_size);
 }
 
-int sim_soil_load_text(const char *name, const char *text, size_t len, SimSoil *out, char *err,
+int sim_soil_file_load_text(const char *name, const char *text, size_t len, SimSoilFile *out, char *err,
                        size_t err_size) {
   SimJsonCtx c = {name, err, err_size, 0};
   return finish(&c, sim_json_parse_text(&c, text, len), name, out, NULL);
 }
 
 /* "soil <name>: --set <key>=<value>: expected ..." */
-static int set_fail(const SimSoil *s, const char *key, double value, const char *expect,
+static int set_fail(const SimSoilFile *s, const char *key, double value, const char *expect,
                     char *err, size_t err_size) {
   if (err && err_size) snprintf(err, err_size, "soil %s: --set %s=%.9g: expected %s", s->name,
                                 key, value, expect);
   return -1;
 }
 
-int sim_soil_set(SimSoil *s, const char *name, double value, char *err, size_t err_size) {
+int sim_soil_file_set(SimSoilFile *s, const char *name, double value, char *err, size_t err_size) {
   int i = 0;
   while (i < P_COUNT && strcmp(k_params[i].key, name) != 0) i++;
   if (i == P_COUNT) return 0;
