@@ -13,6 +13,7 @@
 #include "optim.h"
 #include "plot.h"
 #include "render_job.h"
+#include "sim.h"
 
 void usage_report(FILE *f) {
   fputs("usage: roverlab report OPTDIR [options]\n\n"
@@ -81,13 +82,8 @@ static cJSON *read_json(const char *path) {
 
 /* a path written in a file: absolute, relative to the current folder, or to `base`'s folder */
 static int locate(const char *name, const char *base, char *out, size_t size) {
-  if (name[0] == '/' || access(name, F_OK) == 0) {
-    snprintf(out, size, "%s", name);
-    return access(out, F_OK) == 0 ? 0 : -1;
-  }
-  const char *slash = strrchr(base, '/');
-  if (slash) snprintf(out, size, "%.*s/%s", (int)(slash - base), base, name);
-  else snprintf(out, size, "%s", name);
+  if (name[0] == '/' || access(name, F_OK) == 0) snprintf(out, size, "%s", name);
+  else sim_path_resolve(name, base, NULL, NULL, out, size);
   return access(out, F_OK) == 0 ? 0 : -1;
 }
 
