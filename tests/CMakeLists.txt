@@ -119,3 +119,14 @@ foreach(t test_interleave test_noalloc test_power test_rock test_rut test_scenar
     target_link_libraries(${t} PRIVATE roverlab_sim_internal)
   endif()
 endforeach()
+
+# each public header of sim compiles alone, with the public include folders only
+set(ROVERLAB_HEADER_CHECKS)
+foreach(h sim view wheelbed)
+  set(src ${CMAKE_CURRENT_BINARY_DIR}/header_check_${h}.c)
+  file(GENERATE OUTPUT ${src} CONTENT "#include \"${h}.h\"\n#include \"${h}.h\"\nint header_check_${h}(void);\nint header_check_${h}(void) { return 0; }\n")
+  list(APPEND ROVERLAB_HEADER_CHECKS ${src})
+endforeach()
+add_library(roverlab_header_check OBJECT ${ROVERLAB_HEADER_CHECKS})
+target_include_directories(roverlab_header_check PRIVATE $<TARGET_PROPERTY:roverlab_static,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_options(roverlab_header_check PRIVATE ${ROVERLAB_WARNINGS})
