@@ -43,7 +43,8 @@ static inline void bu_set(SimScenario *s, SimScenarioKey key, double value) {
 static inline SimSoilSet *bu_soils(const SimScenario *sc, const char *soil, const char *model) {
   char err[2048];
   const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
-  SimSoilSetRequest req = {ROVERLAB_ASSETS_BUILD, dirs, soil, model, 0, NULL, 0, NULL};
+  SimSoilSetRequest req = {.assets_dir = ROVERLAB_ASSETS_BUILD, .plugin_dirs = dirs, .soil = soil,
+                           .model = model};
   SimSoilSet *ss = sim_soil_set_load(sc, &req, err, sizeof err);
   if (!ss) {
     fprintf(stderr, "%s\n", err);

@@ -6,7 +6,6 @@
 #include <string.h>
 
 #include "common.h"
-#include "plugin_host.h"
 #include "sim.h"
 #include "wheelbed.h"
 
@@ -158,11 +157,10 @@ int cmd_wheel(int argc, char **argv) {
     return EXIT_BAD_INPUT;
   }
   const char *assets = cli_assets_dir(assets_flag);
-  char pbuf[4096];
-  const char *dirs[16];
-  terra_plugin_search_path(cli_plugin_builtin(), pbuf, sizeof pbuf, dirs, 16);
   int used[MAX_SETS] = {0};
-  SimSoilSetRequest req = {assets, dirs, soil, model, textbook, sets, nset, used};
+  SimSoilSetRequest req = {.assets_dir = assets, .soil = soil, .model = model,
+                           .textbook = textbook, .ovr = sets, .novr = nset, .used = used,
+                           .plugin_builtin = cli_plugin_builtin()};
   SimSoilSet *soils = sim_soil_set_load(NULL, &req, err, sizeof err);
   if (!soils) {
     fprintf(stderr, "roverlab wheel: %s\n", err);

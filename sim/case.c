@@ -98,14 +98,9 @@ int sim_case_load(const SimCaseDef *d, SimCase *c, char *err, size_t err_size) {
   }
   if (d->model) snprintf(sc->model, sizeof sc->model, "%s", d->model);
   if (sc->soil[0]) {
-    char pbuf[4096];
-    const char *dirs[16];
-    const char *const *use = d->plugin_dirs;
-    if (!use) {
-      terra_plugin_search_path(d->plugin_builtin, pbuf, sizeof pbuf, dirs, 16);
-      use = dirs;
-    }
-    SimSoilSetRequest req = {d->assets_dir, use, NULL, sc->model, 0, d->ovr, d->novr, c->used};
+    SimSoilSetRequest req = {.assets_dir = d->assets_dir, .plugin_dirs = d->plugin_dirs,
+                             .model = sc->model, .ovr = d->ovr, .novr = d->novr,
+                             .used = c->used, .plugin_builtin = d->plugin_builtin};
     c->soils = sim_soil_set_load_status(sc, &req, &st, err, err_size);
     if (!c->soils) goto fail;
   }

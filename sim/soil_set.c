@@ -158,6 +158,15 @@ SimSoilSet *sim_soil_set_load_status(const SimScenario *sc, const SimSoilSetRequ
   SimStatus st_none;
   if (!status) status = &st_none;
   *status = SIM_OK;
+  /* no folders given: the search path */
+  char pbuf[4096];
+  const char *dirs[16];
+  SimSoilSetRequest with_dirs = *req;
+  if (!with_dirs.plugin_dirs) {
+    terra_plugin_search_path(req->plugin_builtin, pbuf, sizeof pbuf, dirs, 16);
+    with_dirs.plugin_dirs = dirs;
+  }
+  req = &with_dirs;
   SimSoilSet *set = calloc(1, sizeof *set);
   if (!set) {
     snprintf(err, err_size, "out of memory");

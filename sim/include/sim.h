@@ -238,7 +238,8 @@ typedef struct SimSoilSet SimSoilSet;
 /* what to load: soil files are "<assets>/soils/<name>.json" unless the name is a path */
 typedef struct SimSoilSetRequest {
   const char *assets_dir;
-  const char *const *plugin_dirs;  /* NULL-terminated folders searched for models, in order */
+  const char *const *plugin_dirs;  /* NULL-terminated folders searched for models, in order;
+                                      NULL: $ROVERLAB_PLUGIN_PATH, then plugin_builtin */
   const char *soil;                /* replaces the scenario's base soil when not NULL/"" */
   const char *model;               /* replaces every soft soil's model when not NULL/"" */
   int textbook;                    /* the classic steady-state solution: no rebound, no
@@ -246,6 +247,7 @@ typedef struct SimSoilSetRequest {
   const SimOverride *ovr;          /* soil and model parameters by name */
   int novr;
   int *used;                       /* flags the overrides applied (may be NULL) */
+  const char *plugin_builtin;      /* the folder of the built-in models (may be NULL) */
 } SimSoilSetRequest;
 
 /* loads the soils the scenario names (NULL scenario: only req->soil). returns NULL with err on

@@ -38,7 +38,7 @@ static Case load(const char *scenario, double duration) {
   if (!c.rv) fprintf(stderr, "%s\n", err), exit(1);
   if (sim_scenario_soil(c.sc)[0]) {
     const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
-    SimSoilSetRequest req = {ROVERLAB_ASSETS_BUILD, dirs, NULL, NULL, 0, NULL, 0, NULL};
+    SimSoilSetRequest req = {.assets_dir = ROVERLAB_ASSETS_BUILD, .plugin_dirs = dirs};
     c.soils = sim_soil_set_load(c.sc, &req, err, sizeof err);
     if (!c.soils) fprintf(stderr, "%s\n", err), exit(1);
   }

@@ -23,7 +23,8 @@ static void wheelbed(void) {
   const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
   char err[2048];
   for (int textbook = 1; textbook >= 0; textbook--) {
-    SimSoilSetRequest req = {ROVERLAB_ASSETS_BUILD, dirs, "lete_sand", NULL, textbook, NULL, 0, NULL};
+    SimSoilSetRequest req = {.assets_dir = ROVERLAB_ASSETS_BUILD, .plugin_dirs = dirs,
+                             .soil = "lete_sand", .textbook = textbook};
     SimSoilSet *ss = sim_soil_set_load(NULL, &req, err, sizeof err);
     ENSURE(ss != NULL);
     if (!ss) return;

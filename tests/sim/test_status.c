@@ -51,7 +51,7 @@ int main(void) {
   }
   ENSURE(sim_rover_load_status("/nonexistent/r.json", NULL, 0, &st, err, sizeof err) == NULL);
   ENSURE(st == SIM_EIO);
-  SimSoilSetRequest req = {ROVERLAB_ASSETS_BUILD, NULL, "no_such_soil", NULL, 0, NULL, 0, NULL};
+  SimSoilSetRequest req = {.assets_dir = ROVERLAB_ASSETS_BUILD, .soil = "no_such_soil"};
   ENSURE(sim_soil_set_load_status(NULL, &req, &st, err, sizeof err) == NULL);
   ENSURE(st == SIM_EBADINPUT);
 

@@ -41,7 +41,8 @@ static SimSoilSet *soil(const char *name, int textbook, const SimOverride *ovr, 
   const char *dirs[16];
   terra_plugin_search_path(ROVERLAB_PLUGINS_BUILD, buf, sizeof buf, dirs, 16);
   int used[8] = {0};
-  SimSoilSetRequest req = {ROVERLAB_ASSETS_BUILD, dirs, name, NULL, textbook, ovr, novr, used};
+  SimSoilSetRequest req = {.assets_dir = ROVERLAB_ASSETS_BUILD, .plugin_dirs = dirs, .soil = name,
+                           .textbook = textbook, .ovr = ovr, .novr = novr, .used = used};
   SimSoilSet *ss = sim_soil_set_load(NULL, &req, err, sizeof err);
   if (!ss) {
     fprintf(stderr, "cannot load soil %s: %s\n", name, err);

@@ -33,8 +33,8 @@ static inline SimSoilSet *tu_soils(const SimScenario *sc, int textbook) {
   if (!sim_scenario_soil(sc)[0]) return NULL;
   char err[2048];
   const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
-  SimSoilSetRequest req = {ROVERLAB_ASSETS_BUILD, dirs, NULL, sim_scenario_model(sc), textbook,
-                        NULL, 0, NULL};
+  SimSoilSetRequest req = {.assets_dir = ROVERLAB_ASSETS_BUILD, .plugin_dirs = dirs,
+                           .model = sim_scenario_model(sc), .textbook = textbook};
   SimSoilSet *ss = sim_soil_set_load(sc, &req, err, sizeof err);
   if (!ss) {
     fprintf(stderr, "cannot load the soils of %s: %s\n", sim_scenario_name(sc), err);
