@@ -67,7 +67,8 @@ static void bench(int w, int h, int nframe, const char *dir) {
   for (int f = 0; f < nframe; f++) {
     double tf = f / 30.0, a = now_s();
     long n0 = allocs();
-    while (sim_run_time(run) + 0.5 * sim_scenario_get(sc, SIM_SCENARIO_DT) < tf && sim_run_step(run) == SIM_RUNNING) {
+    while (sim_run_time(run) + 0.5 * sim_scenario_get(sc, SIM_SCENARIO_DT) < tf &&
+           sim_run_step(run) == SIM_RUNNING) {
     }
     long n1 = allocs();
     sim_s += now_s() - a;

@@ -33,7 +33,8 @@ static void speed(const char *family, const char *scen, double duration) {
   }
   double us = 1e6 * best_wall / (double)steps, us_ode = 1e6 * best_ode / (double)steps;
   printf("%-12s %-11s dt %.4f s: %6.1fx real time, %6.2f us/step (ODE step %6.2f, own work %5.2f)\n",
-         family, scen, sim_scenario_get(sc, SIM_SCENARIO_DT), duration / best_wall, us, us_ode, us - us_ode);
+         family, scen, sim_scenario_get(sc, SIM_SCENARIO_DT), duration / best_wall, us, us_ode,
+         us - us_ode);
   fclose(f);
   sim_scenario_free(sc);
   sim_rover_free(rv);
@@ -55,7 +56,8 @@ static void convergence(const char *family, const char *scen, const SimOverride 
     double v[4] = {m->distance_m, m->avg_power_W, m->static_stability_deg, m->force_angle_min};
     printf("  dt %.5f: %-9s distance %.4f m, avg power %.4f W, static stability %.3f deg, "
            "force-angle %.2f N m",
-           sim_scenario_get(sc, SIM_SCENARIO_DT), sim_outcome_name(m->outcome), v[0], v[1], v[2], v[3]);
+           sim_scenario_get(sc, SIM_SCENARIO_DT), sim_outcome_name(m->outcome), v[0], v[1], v[2],
+           v[3]);
     if (k > 0) {
       double worst = 0;
       for (int i = 0; i < 4; i++) {

@@ -152,7 +152,8 @@ int cmd_sim(int argc, char **argv) {
   /* outputs */
   char outdir[1024], tpath[1100], mpath[1100];
   if (out) snprintf(outdir, sizeof outdir, "%s", out);
-  else if (sim_scenario_variant(sc)) snprintf(outdir, sizeof outdir, "runs/%s_%d", sim_scenario_name(sc), sim_scenario_variant(sc));
+  else if (sim_scenario_variant(sc))
+    snprintf(outdir, sizeof outdir, "runs/%s_%d", sim_scenario_name(sc), sim_scenario_variant(sc));
   else snprintf(outdir, sizeof outdir, "runs/%s", sim_scenario_name(sc));
   if (cli_mkdir_p(outdir)) {
     fprintf(stderr, "roverlab sim: --out %s: cannot create the folder (%s)\n", outdir, strerror(errno));
@@ -179,7 +180,8 @@ int cmd_sim(int argc, char **argv) {
     remove(tpath);
   } else {
     CliProgress pr;
-    cli_progress_init(&pr, sim_scenario_name(sc), sim_scenario_get(sc, SIM_SCENARIO_DURATION), quiet);
+    cli_progress_init(&pr, sim_scenario_name(sc), sim_scenario_get(sc, SIM_SCENARIO_DURATION),
+                      quiet);
     while (sim_run_step(run) == SIM_RUNNING) cli_progress_update(&pr, sim_run_time(run));
     cli_progress_end(&pr);
     const SimMetrics *m = sim_run_metrics(run);
@@ -201,12 +203,14 @@ int cmd_sim(int argc, char **argv) {
         sim_scenario_variant_text(sc, sim_scenario_variant(sc), vt, sizeof vt);
         snprintf(vtext, sizeof vtext, " variant %d (%s)", sim_scenario_variant(sc), vt);
       }
-      printf("%s on %s%s: %s (%s)\n", sim_rover_family(rv), sim_scenario_name(sc), vtext, sim_outcome_name(m->outcome), m->reason);
+      printf("%s on %s%s: %s (%s)\n", sim_rover_family(rv), sim_scenario_name(sc), vtext,
+             sim_outcome_name(m->outcome), m->reason);
       printf("  mass %.1f kg, distance %.3f m in %.1f s, avg power %.3f W, static stability %.1f deg, force-angle min %.1f N m\n",
              m->mass_kg, m->distance_m, m->sim_time_s, m->avg_power_W, m->static_stability_deg, m->force_angle_min);
       if (sim_scenario_soil(sc)[0])
         printf("  soil %s: max sinkage %.4f m, mean |slip| %.3f, traction (sum) %.2f N, %ld soil warnings\n",
-               sim_scenario_soil(sc), m->max_sinkage_m, m->mean_slip, m->traction_sum_N, m->soil_warnings);
+               sim_scenario_soil(sc), m->max_sinkage_m, m->mean_slip, m->traction_sum_N,
+               m->soil_warnings);
       for (int k = 0; k < m->ndrawbar; k++)
         printf("  drawbar load %7.2f N: slip %.3f, traction %7.2f N, speed %.4f m/s\n",
                m->drawbar_load_N[k], m->drawbar_slip[k], m->drawbar_traction_N[k], m->drawbar_speed_m_s[k]);

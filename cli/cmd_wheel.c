@@ -169,7 +169,8 @@ int cmd_wheel(int argc, char **argv) {
   for (int i = 0; i < nset; i++)
     if (!used[i]) {
       fprintf(stderr, "roverlab wheel: --set %s=%g: unknown name: expected a parameter of soil %s or of model %s\n",
-              sets[i].name, sets[i].value, sim_soil_set_name(soils, 0), sim_soil_set_model(soils, 0));
+              sets[i].name, sets[i].value, sim_soil_set_name(soils, 0),
+              sim_soil_set_model(soils, 0));
       sim_soil_set_free(soils);
       return EXIT_BAD_INPUT;
     }

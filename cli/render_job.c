@@ -134,7 +134,8 @@ int cli_render_job(const CliRenderJob *j, CliRenderResult *res) {
 
   /* step the runs in turn to each frame's time, draw, hand the frame to the writer */
   double duration = sim_scenario_get(c[0].scenario, SIM_SCENARIO_DURATION);
-  for (int k = 1; k < ncase; k++) duration = fmax(duration, sim_scenario_get(c[k].scenario, SIM_SCENARIO_DURATION));
+  for (int k = 1; k < ncase; k++)
+    duration = fmax(duration, sim_scenario_get(c[k].scenario, SIM_SCENARIO_DURATION));
   long nframe = (long)floor(duration * j->fps + 1e-9) + 1;
   res->nframe = nframe;
   double t0 = now_s();
@@ -146,7 +147,8 @@ int cli_render_job(const CliRenderJob *j, CliRenderResult *res) {
   for (long f = 0; f < nframe; f++) {
     double tf = (double)f / j->fps;
     for (int k = 0; k < ncase; k++)
-      while (oc[k] == SIM_RUNNING && sim_run_time(run[k]) + 0.5 * sim_scenario_get(c[k].scenario, SIM_SCENARIO_DT) < tf)
+      while (oc[k] == SIM_RUNNING &&
+             sim_run_time(run[k]) + 0.5 * sim_scenario_get(c[k].scenario, SIM_SCENARIO_DT) < tf)
         oc[k] = sim_run_step(run[k]);
     for (int k = 0; k < ncase; k++)
       if (oc[k] == SIM_UNSTABLE && unstable < 0) unstable = k;
@@ -174,7 +176,8 @@ int cli_render_job(const CliRenderJob *j, CliRenderResult *res) {
   if (unstable >= 0) {
     const SimMetrics *m = &res->metrics[unstable];
     fprintf(stderr, "roverlab %s: %s on %s went unstable at t = %.3f s (%s): %ld frames kept in %s\n",
-            cmd, res->rover[unstable], sim_scenario_name(c[unstable].scenario), m->sim_time_s, m->reason, frame, j->out);
+            cmd, res->rover[unstable], sim_scenario_name(c[unstable].scenario), m->sim_time_s,
+            m->reason, frame, j->out);
     rc = 1;
   }
 done:

@@ -33,8 +33,9 @@ static void soil_contacts(SimRun *run) {
     TerraWheelIn *in = &run->win[w];
     sim_soil_contact_wheel_state(run->body[rv->wheel[w].body], ax, in);
     terra_wheel_soil(run->hf, &run->soils->table, in, &run->wst[w], &run->wout[w]);
-    run->wjoint[w] = sim_soil_contact_apply(run->world, run->contact_group, run->body[rv->wheel[w].body],
-                                    &run->wout[w], run->dt, in->gravity_m_s2, &run->wfb[w]);
+    run->wjoint[w] = sim_soil_contact_apply(run->world, run->contact_group,
+                                            run->body[rv->wheel[w].body], &run->wout[w], run->dt,
+                                            in->gravity_m_s2, &run->wfb[w]);
   }
   run->soil_wall_s += sim_run_now_s() - t0;
 }

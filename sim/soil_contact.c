@@ -28,8 +28,8 @@ void sim_soil_contact_wheel_state(dBodyID body, const double axle[3], TerraWheel
 }
 
 dJointID sim_soil_contact_apply(dWorldID world, dJointGroupID group, dBodyID body,
-                        const TerraWheelOut *out, double step_s, double gravity,
-                        dJointFeedback *fb) {
+                                const TerraWheelOut *out, double step_s, double gravity,
+                                dJointFeedback *fb) {
   if (!out->soil_slices) return 0;
   dBodyAddForce(body, out->f_centre[0], out->f_centre[1], out->f_centre[2]);
   double lp = lateral_preload(out);
@@ -78,7 +78,7 @@ dJointID sim_soil_contact_apply(dWorldID world, dJointGroupID group, dBodyID bod
 }
 
 void sim_soil_contact_force(const TerraWheelOut *out, dJointID joint, const dJointFeedback *fb,
-                    double f[3]) {
+                            double f[3]) {
   double lp = out->soil_slices ? lateral_preload(out) : 0;
   for (int k = 0; k < 3; k++) f[k] = out->soil_slices ? out->f_centre[k] + lp * out->a[k] : 0;
   if (joint)

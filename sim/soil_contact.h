@@ -14,12 +14,12 @@ void sim_soil_contact_wheel_state(dBodyID body, const double axle[3], TerraWheel
 /* applies out to the body: the centre force now, the shear as a contact joint in group
  * (feedback into fb). returns the joint, or 0 when the wheel has no soil contact. */
 dJointID sim_soil_contact_apply(dWorldID world, dJointGroupID group, dBodyID body,
-                        const TerraWheelOut *out, double step_s, double gravity,
-                        dJointFeedback *fb);
+                                const TerraWheelOut *out, double step_s, double gravity,
+                                dJointFeedback *fb);
 
 /* the force the soil put on the wheel in the last step, world [N], from the explicit part and
  * the joint's feedback (joint 0: explicit part only) */
 void sim_soil_contact_force(const TerraWheelOut *out, dJointID joint, const dJointFeedback *fb,
-                    double f[3]);
+                            double f[3]);
 
 #endif

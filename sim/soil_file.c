@@ -333,7 +333,7 @@ static int finish(SimJsonCtx *c, cJSON *root, const char *name, SimSoilFile *out
 }
 
 int sim_soil_file_load_status(const char *path, SimSoilFile *out, int *status, char *err,
-                         size_t err_size) {
+                              size_t err_size) {
   SimJsonCtx c = {path, err, err_size, 0};
   return finish(&c, sim_json_load_file(&c, path), path, out, status);
 }
@@ -342,8 +342,8 @@ int sim_soil_file_load(const char *path, SimSoilFile *out, char *err, size_t err
   return sim_soil_file_load_status(path, out, NULL, err, err_size);
 }
 
-int sim_soil_file_load_text(const char *name, const char *text, size_t len, SimSoilFile *out, char *err,
-                       size_t err_size) {
+int sim_soil_file_load_text(const char *name, const char *text, size_t len, SimSoilFile *out,
+                            char *err, size_t err_size) {
   SimJsonCtx c = {name, err, err_size, 0};
   return finish(&c, sim_json_parse_text(&c, text, len), name, out, NULL);
 }

@@ -18,10 +18,10 @@ typedef struct SimSoilFile {
 int sim_soil_file_load(const char *path, SimSoilFile *out, char *err, size_t err_size);
 /* the same, with the failure's SimStatus in *status (may be NULL; SIM_OK on success) */
 int sim_soil_file_load_status(const char *path, SimSoilFile *out, int *status, char *err,
-                         size_t err_size);
+                              size_t err_size);
 /* the same from text in memory; `name` stands for the file in messages. */
-int sim_soil_file_load_text(const char *name, const char *text, size_t len, SimSoilFile *out, char *err,
-                       size_t err_size);
+int sim_soil_file_load_text(const char *name, const char *text, size_t len, SimSoilFile *out,
+                            char *err, size_t err_size);
 
 /* sets the soil parameter `name` (the file's key, e.g. "kphi", "phi_deg", "n") to value, with
  * the file's units and the same range checks. returns 1 when applied, 0 when name is not a

@@ -154,7 +154,7 @@ static int add_soil(SimSoilSet *set, const char *name, const SimSoilSetRequest *
 }
 
 SimSoilSet *sim_soil_set_load_status(const SimScenario *sc, const SimSoilSetRequest *req,
-                                  SimStatus *status, char *err, size_t err_size) {
+                                     SimStatus *status, char *err, size_t err_size) {
   SimStatus st_none;
   if (!status) status = &st_none;
   *status = SIM_OK;
@@ -204,7 +204,7 @@ fail:
 }
 
 SimSoilSet *sim_soil_set_load(const SimScenario *sc, const SimSoilSetRequest *req, char *err,
-                           size_t err_size) {
+                              size_t err_size) {
   return sim_soil_set_load_status(sc, req, NULL, err, err_size);
 }
 

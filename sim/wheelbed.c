@@ -202,7 +202,8 @@ int sim_wheelbed_run(const SimWheelBedSpec *sp, const SimSoilSet *soils, double 
     dJointGroupEmpty(group);
     sim_soil_contact_wheel_state(wheel, axle, &in);
     terra_wheel_soil(hf, &soils->table, &in, &st, &wo);
-    dJointID sj = sim_soil_contact_apply(world, group, wheel, &wo, sp->dt_s, sp->gravity_m_s2, &sfb);
+    dJointID sj =
+        sim_soil_contact_apply(world, group, wheel, &wo, sp->dt_s, sp->gravity_m_s2, &sfb);
     dWorldQuickStep(world, sp->dt_s);
     terra_wheel_deform(hf, &soils->table, &in, &st, &wo);
     const dReal *p = dBodyGetPosition(wheel);

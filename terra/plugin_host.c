@@ -22,7 +22,7 @@ int terra_plugin_installed_dir(char *buf, size_t buf_size) {
 }
 
 int terra_plugin_search_path(const char *builtin, char *buf, size_t buf_size, const char **dirs,
-                            int max) {
+                             int max) {
   /* without a folder of the caller's, the one installed beside the library */
   char installed[4096];
   if (!builtin && terra_plugin_installed_dir(installed, sizeof installed) == 0) builtin = installed;
@@ -115,7 +115,7 @@ static int open_file(TerraPlugin *tm, const char *path, char *why, size_t size) 
 }
 
 int terra_plugin_open(TerraPlugin *tm, const char *name, const char *const *dirs, char *err,
-                     size_t err_size) {
+                      size_t err_size) {
   memset(tm, 0, sizeof *tm);
   if (!name || !*name || strchr(name, '/') || strlen(name) > 64) {
     snprintf(err, err_size, "soil model \"%s\": expected a plugin name", name ? name : "");

@@ -24,19 +24,19 @@ int terra_plugin_installed_dir(char *buf, size_t buf_size);
  * (at most max-1 entries, NULL-terminated), pointing into buf. returns the number of
  * folders. */
 int terra_plugin_search_path(const char *builtin, char *buf, size_t buf_size, const char **dirs,
-                            int max);
+                             int max);
 
 /* opens "<dir>/<name>.so" from the first folder that has it. returns 0, or -1 with err
  * naming what was tried and why it failed (missing, not a plugin, wrong ABI version, short
  * struct, invalid parameter table). */
 int terra_plugin_open(TerraPlugin *tm, const char *name, const char *const *dirs, char *err,
-                     size_t err_size);
+                      size_t err_size);
 void terra_plugin_close(TerraPlugin *tm);
 
 /* calls cb for every "*.so" in the folders (the first of each name wins), with the model or,
  * when it cannot be loaded, NULL and the reason. Names come in sorted order per folder. */
 typedef void (*TerraPluginListFn)(void *ud, const char *name, const char *path,
-                                 const TerraSoilModel *m, const char *error);
+                                  const TerraSoilModel *m, const char *error);
 int terra_plugin_list(const char *const *dirs, TerraPluginListFn cb, void *ud);
 
 /* index of a model parameter by name, -1 if the model has none of that name */

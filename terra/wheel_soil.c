@@ -335,8 +335,8 @@ static int slice_finite(const TerraSliceOut *so, double r) {
 }
 
 /* sums: one slice's resultants on soil se (id sid, local sinkage zl) added to the patch's */
-static void sums_add(PatchSums *sum, const TerraSoilTableEntry *se, int sid, const TerraSliceOut *so,
-                     double zl, double r, TerraWheelOut *out) {
+static void sums_add(PatchSums *sum, const TerraSoilTableEntry *se, int sid,
+                     const TerraSliceOut *so, double zl, double r, TerraWheelOut *out) {
   out->soil_slices++;
   sum->fz += so->fz_N;
   sum->fx += so->fx_N;
@@ -605,8 +605,8 @@ void terra_wheel_deform(TerraHeightfield *hf, const TerraSoilTable *soils,
 }
 
 /* resultants of all slices at one entry angle on flat virgin soil */
-static void steady_sum(const TerraSoilTableEntry *e, const TerraWheelIn *in, double th1, double slip,
-                       double resting, TerraSteady *out) {
+static void steady_sum(const TerraSoilTableEntry *e, const TerraWheelIn *in, double th1,
+                       double slip, double resting, TerraSteady *out) {
   int ns = in->nslice < 1 ? 1 : (in->nslice > TERRA_MAX_SLICES ? TERRA_MAX_SLICES : in->nslice);
   TerraSliceIn si;
   memset(&si, 0, sizeof si);

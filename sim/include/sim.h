@@ -253,10 +253,10 @@ typedef struct SimSoilSetRequest {
 /* loads the soils the scenario names (NULL scenario: only req->soil). returns NULL with err on
  * a bad soil file, an unknown or refused model, a model parameter out of its bounds. */
 SimSoilSet *sim_soil_set_load(const SimScenario *sc, const SimSoilSetRequest *req, char *err,
-                           size_t err_size);
+                              size_t err_size);
 /* the same, saying why it failed (status may be NULL; SIM_OK on success) */
 SimSoilSet *sim_soil_set_load_status(const SimScenario *sc, const SimSoilSetRequest *req,
-                                  SimStatus *status, char *err, size_t err_size);
+                                     SimStatus *status, char *err, size_t err_size);
 void sim_soil_set_free(SimSoilSet *set);
 /* the soil set's soils: how many, soil i's name, the name of the soil-contact model it uses,
  * and whether that model is rigid ground (Coulomb contact in the multibody step). NULL / -1

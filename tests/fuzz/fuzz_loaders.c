@@ -71,7 +71,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   err[0] = 0;
   SimSoilFile soil;
   if (sim_soil_file_load_text("fuzz.json", text, size, &soil, err, sizeof err) == 0) {
-    if (sim_soil_file_set(&soil, "phi_deg", 30, err, sizeof err) < 0) check_message(err, sizeof err);
+    if (sim_soil_file_set(&soil, "phi_deg", 30, err, sizeof err) < 0)
+      check_message(err, sizeof err);
   } else {
     check_message(err, sizeof err);
   }

@@ -31,7 +31,8 @@ int main(void) {
 
   /* the status forms of the loaders: the same messages */
   SimStatus st = SIM_OK;
-  ENSURE(sim_scenario_load_status("/nonexistent/s.json", NULL, 0, NULL, &st, err, sizeof err) == NULL);
+  ENSURE(sim_scenario_load_status("/nonexistent/s.json", NULL, 0, NULL, &st, err, sizeof err) ==
+         NULL);
   ENSURE(st == SIM_EIO);
   ENSURE(sim_scenario_load("/nonexistent/s.json", NULL, 0, NULL, err2, sizeof err2) == NULL);
   ENSURE(strcmp(err, err2) == 0);
