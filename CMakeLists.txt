@@ -69,7 +69,7 @@ endif()
 # install: library, public headers, pkg-config file, default assets
 install(TARGETS roverlab_shared LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS roverlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES terra/terra.h terra/soil_plugin.h terra/heightfield.h terra/relief.h terra/stones.h sim/include/sim.h sim/include/view.h sim/include/wheelbed.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/roverlab)
+install(FILES terra/terra.h terra/soil_plugin.h terra/plugin_host.h terra/heightfield.h terra/relief.h terra/stones.h sim/include/sim.h sim/include/view.h sim/include/wheelbed.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/roverlab)
 install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/roverlab/assets)
 file(RELATIVE_PATH ROVERLAB_PC_REL_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
 configure_file(cmake/roverlab.pc.in ${CMAKE_BINARY_DIR}/roverlab.pc @ONLY)

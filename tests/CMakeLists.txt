@@ -120,9 +120,9 @@ foreach(t test_interleave test_noalloc test_power test_rock test_rut test_scenar
   endif()
 endforeach()
 
-# each public header of sim compiles alone, with the public include folders only
+# each installed header compiles alone, with the public include folders only
 set(ROVERLAB_HEADER_CHECKS)
-foreach(h sim view wheelbed)
+foreach(h sim view wheelbed terra soil_plugin plugin_host heightfield relief stones)
   set(src ${CMAKE_CURRENT_BINARY_DIR}/header_check_${h}.c)
   file(GENERATE OUTPUT ${src} CONTENT "#include \"${h}.h\"\n#include \"${h}.h\"\nint header_check_${h}(void);\nint header_check_${h}(void) { return 0; }\n")
   list(APPEND ROVERLAB_HEADER_CHECKS ${src})
