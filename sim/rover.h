@@ -3,10 +3,10 @@
 #ifndef ROVERLAB_SIM_ROVER_H
 #define ROVERLAB_SIM_ROVER_H
 #include "params.h"
+#include "sim.h"
 
 #define SIM_MAX_BODIES 48
 #define SIM_MAX_JOINTS 64
-#define SIM_MAX_WHEELS 8
 #define SIM_MAX_PARTS 160
 
 typedef enum SimShapeType {

@@ -24,16 +24,6 @@
 /* slip and sinkage metrics are taken over windows of this length [s] */
 #define SIM_METRIC_WINDOW_S 0.25
 
-/* a wheel's contact state (telemetry w{i}_contact): in the air, on soft soil, rolling or
- * slipping on rigid ground (the tangential force on the friction cone), on a stone */
-typedef enum SimContactState {
-  SIM_CONTACT_NONE = 0,
-  SIM_CONTACT_SOIL,
-  SIM_CONTACT_ROLLING,
-  SIM_CONTACT_SLIPPING,
-  SIM_CONTACT_ROCK,
-  SIM_CONTACT_STATES
-} SimContactState;
 #define SIM_CONTACT_RIGID SIM_CONTACT_ROLLING
 
 /* the instability checks' bounds and running sums (health.c) */

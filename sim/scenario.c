@@ -612,6 +612,7 @@ static double *key_field(SimScenario *s, SimScenarioKey key, const char **name) 
     case SIM_SCENARIO_GOAL: *name = "goal_m"; return &s->goal_m;
     case SIM_SCENARIO_TELEMETRY_HZ: *name = "telemetry_hz"; return &s->telemetry_hz;
     case SIM_SCENARIO_MAX_WALL: *name = "max_wall_s"; return &s->max_wall_s;
+    case SIM_SCENARIO_RAMP: *name = "ramp_s"; return &s->ramp_s;
   }
   *name = NULL;
   return NULL;
@@ -630,8 +631,9 @@ int sim_scenario_set(SimScenario *s, SimScenarioKey key, double v, char *err, si
     snprintf(err, err_size, "scenario key %d: expected a SimScenarioKey", (int)key);
     return -1;
   }
-  /* zero is allowed for the settling time, the speed and the goal */
-  int nonneg = key == SIM_SCENARIO_SETTLE || key == SIM_SCENARIO_SPEED || key == SIM_SCENARIO_GOAL;
+  /* zero is allowed for the settling time, the speed, the goal and the ramp */
+  int nonneg = key == SIM_SCENARIO_SETTLE || key == SIM_SCENARIO_SPEED ||
+               key == SIM_SCENARIO_GOAL || key == SIM_SCENARIO_RAMP;
   if (!isfinite(v) || (nonneg ? !(v >= 0) : !(v > 0))) {
     snprintf(err, err_size, "%s %g: expected a %s number", name, v,
              nonneg ? "non-negative" : "positive");

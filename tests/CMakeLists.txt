@@ -112,7 +112,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/report/report.cmake)
 # bodies, wheel-contact states, the soil table) or set scenario fields no caller may (the grid
 # cell, the solver iterations, steps beyond the file's bound), so they see sim's private
 # headers; the other tests of sim use its public headers only
-foreach(t test_interleave test_noalloc test_power test_rock test_rut test_scenarios
+foreach(t test_interleave test_noalloc test_power test_rock test_scenarios
           test_soft_soil test_soil_load test_soil_soak test_statics test_step test_template
           test_tipover test_wheel_model test_convergence test_dt_sweep)
   if(TARGET ${t})

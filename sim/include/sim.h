@@ -38,6 +38,7 @@
 #include "stones.h"
 
 #define SIM_OVERRIDE_NAME_MAX 64
+#define SIM_MAX_WHEELS 8        /* wheels of one rover */
 #define SIM_MAX_PATCHES 7
 #define SIM_MAX_DRAWBAR 16
 #define SIM_MAX_VARIANT_AXES 6
@@ -198,7 +199,8 @@ typedef enum SimScenarioKey {
   SIM_SCENARIO_SPEED,        /* speed_m_s: the commanded forward speed, >= 0 [m/s] */
   SIM_SCENARIO_GOAL,         /* goal_m: distance that completes the run, >= 0 (0: none) [m] */
   SIM_SCENARIO_TELEMETRY_HZ, /* telemetry rows per simulated second, > 0 */
-  SIM_SCENARIO_MAX_WALL      /* max_wall_s: the wall-clock limit, > 0 [s] */
+  SIM_SCENARIO_MAX_WALL,     /* max_wall_s: the wall-clock limit, > 0 [s] */
+  SIM_SCENARIO_RAMP          /* ramp_s: the speed ramp after settling, >= 0 [s] */
 } SimScenarioKey;
 /* the value of key; NAN for an unknown key */
 double sim_scenario_get(const SimScenario *s, SimScenarioKey key);
@@ -228,6 +230,17 @@ typedef enum SimOutcome {
   SIM_INTERRUPTED     /* stopped from outside (SimRunOptions.stop) */
 } SimOutcome;
 const char *sim_outcome_name(SimOutcome o);
+/* a wheel's contact state (telemetry w{i}_contact, SimViewWheel.contact): in the air, on soft
+ * soil, rolling or slipping on rigid ground (the tangential force on the friction cone), on a
+ * stone */
+typedef enum SimContactState {
+  SIM_CONTACT_NONE = 0,
+  SIM_CONTACT_SOIL,
+  SIM_CONTACT_ROLLING,
+  SIM_CONTACT_SLIPPING,
+  SIM_CONTACT_ROCK,
+  SIM_CONTACT_STATES
+} SimContactState;
 /* "none", "soil", "rolling", "slipping", "rock" for 0..4; NULL otherwise */
 const char *sim_contact_state_name(int state);
 

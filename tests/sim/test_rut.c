@@ -9,8 +9,8 @@
 #include <string.h>
 
 #include "ensure.h"
-#include "run_internal.h"
 #include "testutil.h"
+#include "view.h"
 
 /* the smallest share of its static load a wheel carries while driving over ruts at steady
  * speed. The wheels sink deeper at rest than rolling, so the imprints the wheels ahead left
@@ -21,41 +21,47 @@
 
 static void drive(const char *rover, double speed, double dt) {
   SimScenario *sc = tu_scenario("flat_soft", NULL, 0);
-  sc->speed_m_s = speed;
-  sc->dt_s = dt;
+  tu_set(sc, SIM_SCENARIO_SPEED, speed);
+  tu_set(sc, SIM_SCENARIO_DT, dt);
+  double settle = sim_scenario_get(sc, SIM_SCENARIO_SETTLE);
+  double ramp = sim_scenario_get(sc, SIM_SCENARIO_RAMP);
   /* long enough for the rear wheels to cross the imprints of the front and middle ones */
-  sc->duration_s = sc->settle_s + sc->ramp_s + 1.6 / speed;
+  tu_set(sc, SIM_SCENARIO_DURATION, settle + ramp + 1.6 / speed);
   SimRover *rv = tu_rover(rover, NULL, 0);
+  int nwheel = sim_rover_wheel_count(rv);
   SimSoilSet *ss = tu_soils(sc, 0);
   SimRunOptions opt = {.telemetry = NULL, .lock_passive = 0, .soils = ss};
   SimRun *run = tu_run(rv, sc, &opt);
   double f_static[SIM_MAX_WHEELS] = {0}, share[SIM_MAX_WHEELS];
   double worst_t[SIM_MAX_WHEELS] = {0};
   int lost[SIM_MAX_WHEELS] = {0};
-  for (int w = 0; w < rv->nwheel; w++) share[w] = 1e30;
+  for (int w = 0; w < nwheel; w++) share[w] = 1e30;
   SimOutcome out;
   while ((out = sim_run_step(run)) == SIM_RUNNING) {
-    if (run->t <= sc->settle_s) {
-      for (int w = 0; w < rv->nwheel; w++) f_static[w] = run->w_fz[w];
+    double t = sim_run_time(run);
+    SimViewWheel wv[SIM_MAX_WHEELS];
+    for (int w = 0; w < nwheel; w++) sim_view_wheel(run, w, &wv[w]);
+    if (t <= settle) {
+      for (int w = 0; w < nwheel; w++) f_static[w] = wv[w].fz_N;
       continue;
     }
     /* from a second after the ramp: the start tilts the bogies and moves load between wheels */
-    if (run->t < sc->settle_s + sc->ramp_s + 1.0) continue;
-    for (int w = 0; w < rv->nwheel; w++) {
-      if (run->w_contact[w] == SIM_CONTACT_NONE) lost[w]++;
-      double s = run->w_fz[w] / f_static[w];
+    if (t < settle + ramp + 1.0) continue;
+    for (int w = 0; w < nwheel; w++) {
+      if (wv[w].contact == SIM_CONTACT_NONE) lost[w]++;
+      double s = wv[w].fz_N / f_static[w];
       if (s < share[w]) {
         share[w] = s;
-        worst_t[w] = run->t;
+        worst_t[w] = t;
       }
     }
   }
   printf("%-12s speed %.3f m/s dt %.4f s: %s, %.2f m;", rover, speed, dt,
          sim_outcome_name(out), sim_run_metrics(run)->distance_m);
-  for (int w = 0; w < rv->nwheel; w++) printf(" w%d %.2f@%.2fs", w, share[w], worst_t[w]);
+  for (int w = 0; w < nwheel; w++) printf(" w%d %.2f@%.2fs", w, share[w], worst_t[w]);
   printf("\n");
   ENSURE(out == SIM_COMPLETED);
-  for (int w = 0; w < rv->nwheel; w++) {
+  for (int w = 0; w < nwheel; w++) {
     ENSURE(f_static[w] > 0);
     ENSURE(lost[w] == 0);
     ENSURE(share[w] >= MIN_LOAD_SHARE);
