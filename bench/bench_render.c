@@ -67,7 +67,8 @@ static void bench(int w, int h, int nframe, const char *dir) {
   for (int f = 0; f < nframe; f++) {
     double tf = f / 30.0, a = now_s();
     long n0 = allocs();
-    while (sim_run_time(run) + 0.5 * sc->dt_s < tf && sim_run_step(run) == SIM_RUNNING) {
+    while (sim_run_time(run) + 0.5 * sim_scenario_get(sc, SIM_SCENARIO_DT) < tf &&
+           sim_run_step(run) == SIM_RUNNING) {
     }
     long n1 = allocs();
     sim_s += now_s() - a;
@@ -120,7 +121,7 @@ static void bench(int w, int h, int nframe, const char *dir) {
   render_writer_free(wr);
   render_free(r);
   sim_run_free(run);
-  sim_soils_free(soils);
+  sim_soil_set_free(soils);
   sim_rover_free(rv);
   sim_scenario_free(sc);
 }

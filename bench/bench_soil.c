@@ -11,10 +11,8 @@
 #include <sys/resource.h>
 #include <time.h>
 
-#include "run_internal.h"
 #include "benchutil.h"
 #include "sim.h"
-#include "soils.h"
 
 static double now_s(void) {
   struct timespec ts;
@@ -25,7 +23,6 @@ static double now_s(void) {
 /* one slice, the exomars wheel at its static load on LETE sand, mid slip */
 static void slice_speed(const char *model) {
   SimSoilSet *ss = bu_soils(NULL, "lete_sand", model);
-  const TerraSoilEntry *e = &ss->table.e[0];
   TerraSliceIn in;
   memset(&in, 0, sizeof in);
   in.struct_size = sizeof in;
@@ -42,12 +39,12 @@ static void slice_speed(const char *model) {
   double sink = 0, t0 = now_s();
   for (int i = 0; i < n; i++) {
     in.theta1_rad = 0.25 + 1e-8 * (i & 1023); /* defeat caching of identical calls */
-    e->model->slice(&e->soil, e->param, &in, &out);
+    sim_soil_set_slice(ss, 0, &in, &out);
     sink += out.fz_N;
   }
   double t = now_s() - t0;
   printf("%-13s %6.1f ns per slice evaluation (checksum %.3g)\n", model, 1e9 * t / n, sink);
-  sim_soils_free(ss);
+  sim_soil_set_free(ss);
 }
 
 /* best of 3 runs; returns the wall time */
@@ -55,9 +52,9 @@ static double run_speed(const char *scen, const char *soil, double duration, dou
                         SimMetrics *best) {
   SimRover *rv = bu_rover("exomars");
   SimScenario *sc = bu_scenario(scen, NULL, 0);
-  sc->duration_s = duration;
-  if (dt > 0) sc->dt_s = dt;
-  SimSoilSet *ss = sc->soil[0] || soil ? bu_soils(sc, soil, NULL) : NULL;
+  bu_set(sc, SIM_SCENARIO_DURATION, duration);
+  if (dt > 0) bu_set(sc, SIM_SCENARIO_DT, dt);
+  SimSoilSet *ss = sim_scenario_soil(sc)[0] || soil ? bu_soils(sc, soil, NULL) : NULL;
   SimRunOptions opt = {.telemetry = NULL, .lock_passive = 0, .soils = ss};
   double best_wall = 1e30;
   char err[1024];
@@ -75,7 +72,7 @@ static double run_speed(const char *scen, const char *soil, double duration, dou
     }
     sim_run_free(run);
   }
-  sim_soils_free(ss);
+  sim_soil_set_free(ss);
   sim_scenario_free(sc);
   sim_rover_free(rv);
   return best_wall;

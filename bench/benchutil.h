@@ -29,13 +29,23 @@ static inline SimScenario *bu_scenario(const char *name, const SimOverride *o, i
   return s;
 }
 
+/* sets one of the scenario's numbers (sim_scenario_set) */
+static inline void bu_set(SimScenario *s, SimScenarioKey key, double value) {
+  char err[256];
+  if (sim_scenario_set(s, key, value, err, sizeof err)) {
+    fprintf(stderr, "%s\n", err);
+    exit(1);
+  }
+}
+
 #ifdef ROVERLAB_PLUGINS_BUILD
 /* the soils of sc (or only `soil` when sc is NULL), `model` replacing theirs when not NULL */
 static inline SimSoilSet *bu_soils(const SimScenario *sc, const char *soil, const char *model) {
   char err[2048];
   const char *dirs[] = {ROVERLAB_PLUGINS_BUILD, NULL};
-  SimSoilRequest req = {ROVERLAB_ASSETS_BUILD, dirs, soil, model, 0, NULL, 0, NULL};
-  SimSoilSet *ss = sim_soils_load(sc, &req, err, sizeof err);
+  SimSoilSetRequest req = {.assets_dir = ROVERLAB_ASSETS_BUILD, .plugin_dirs = dirs, .soil = soil,
+                           .model = model};
+  SimSoilSet *ss = sim_soil_set_load(sc, &req, err, sizeof err);
   if (!ss) {
     fprintf(stderr, "%s\n", err);
     exit(1);

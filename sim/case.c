@@ -7,33 +7,17 @@
 #include <unistd.h>
 
 #include "sim.h"
-#include "soil_model.h"
-#include "soils.h"
+#include "plugin_host.h"
+#include "soil_set.h"
 
 static const char *const k_families[] = {"exomars", "rocker_bogie", "four_wheel", NULL};
 
 static const char *label(const char *l, const char *dflt) { return l ? l : dflt; }
 
-static int is_path(const char *s) {
-  size_t n = strlen(s);
-  return strchr(s, '/') || (n > 5 && strcmp(s + n - 5, ".json") == 0);
-}
-
-/* a name in <assets>/<kind>/ or a path into out; 0, or -1 when no such file */
-static int resolve(const char *assets, const char *kind, const char *name, char *out,
-                   size_t size) {
-  if (is_path(name)) {
-    snprintf(out, size, "%s", name);
-    return 0;
-  }
-  snprintf(out, size, "%s/%s/%s.json", assets ? assets : ".", kind, name);
-  return access(out, R_OK) == 0 ? 0 : -1;
-}
-
 void sim_case_free(SimCase *c) {
   if (!c) return;
   sim_rover_free(c->rover);
-  sim_soils_free(c->soils);
+  sim_soil_set_free(c->soils);
   sim_scenario_free(c->scenario);
   memset(c, 0, sizeof *c);
 }
@@ -41,14 +25,9 @@ void sim_case_free(SimCase *c) {
 /* the rover's file: the definition's, or the scenario's relative to the scenario file */
 static int rover_path(const SimCaseDef *d, const SimScenario *sc, const char *spath, char *out,
                       size_t size, char *err, size_t err_size) {
-  char joined[1100];
   const char *name = d->rover ? d->rover : sc->rover;
-  const char *slash = strrchr(spath, '/');
-  if (!d->rover && is_path(sc->rover) && sc->rover[0] != '/' && slash) {
-    snprintf(joined, sizeof joined, "%.*s/%s", (int)(slash - spath), spath, sc->rover);
-    name = joined;
-  }
-  if (!resolve(d->assets_dir, "rovers", name, out, size) && (d->rover || access(out, F_OK) == 0))
+  if (sim_path_resolve(name, d->rover ? NULL : spath, d->assets_dir, "rovers", out, size) >= 0 &&
+      (d->rover || access(out, F_OK) == 0))
     return 0;
   char list[256] = {0};
   for (int i = 0; k_families[i]; i++)
@@ -70,16 +49,23 @@ int sim_case_load(const SimCaseDef *d, SimCase *c, char *err, size_t err_size) {
   if (d->novr < 0 || d->novr > SIM_CASE_MAX_OVERRIDES) {
     snprintf(err, err_size, "%d parameter overrides: expected at most %d", d->novr,
              SIM_CASE_MAX_OVERRIDES);
+    c->status = SIM_EBADINPUT;
     return -1;
   }
-  if (!d->scenario || resolve(d->assets_dir, "scenarios", d->scenario, spath, sizeof spath)) {
+  if (!d->scenario ||
+      sim_path_resolve(d->scenario, NULL, d->assets_dir, "scenarios", spath, sizeof spath) < 0) {
     snprintf(err, err_size, "unknown scenario \"%s\": expected a file in %s/scenarios or a path "
              "to a scenario file", d->scenario ? d->scenario : "", d->assets_dir);
+    c->status = SIM_EBADINPUT;
     return -1;
   }
-  SimScenario *sc = sim_scenario_load_variant(spath, d->variant, d->ovr, d->novr, c->used, err,
-                                              err_size);
-  if (!sc) return -1;
+  SimStatus st = SIM_OK;
+  SimScenario *sc = sim_scenario_load_variant(spath, d->variant, d->ovr, d->novr, c->used, &st,
+                                              err, err_size);
+  if (!sc) {
+    c->status = st;
+    return -1;
+  }
   c->scenario = sc;
   if (d->duration_s > 0) sc->duration_s = d->duration_s;
   if (d->speed_m_s >= 0) sc->speed_m_s = d->speed_m_s;
@@ -109,7 +95,7 @@ int sim_case_load(const SimCaseDef *d, SimCase *c, char *err, size_t err_size) {
     /* a relative path is taken from the current folder */
     char full[4096];
     const char *use = d->soil;
-    if (is_path(d->soil) && d->soil[0] != '/' && realpath(d->soil, full)) use = full;
+    if (!sim_path_is_name(d->soil) && d->soil[0] != '/' && realpath(d->soil, full)) use = full;
     if (strlen(use) >= sizeof sc->soil) {
       snprintf(err, err_size, "%s \"%s\": path too long (at most %zu characters)",
                label(d->soil_label, "--soil"), d->soil, sizeof sc->soil - 1);
@@ -121,22 +107,18 @@ int sim_case_load(const SimCaseDef *d, SimCase *c, char *err, size_t err_size) {
   }
   if (d->model) snprintf(sc->model, sizeof sc->model, "%s", d->model);
   if (sc->soil[0]) {
-    char pbuf[4096];
-    const char *dirs[16];
-    const char *const *use = d->plugin_dirs;
-    if (!use) {
-      terra_model_search_path(d->plugin_builtin, pbuf, sizeof pbuf, dirs, 16);
-      use = dirs;
-    }
-    SimSoilRequest req = {d->assets_dir, use, NULL, sc->model, 0, d->ovr, d->novr, c->used};
-    c->soils = sim_soils_load(sc, &req, err, err_size);
+    SimSoilSetRequest req = {.assets_dir = d->assets_dir, .plugin_dirs = d->plugin_dirs,
+                             .model = sc->model, .ovr = d->ovr, .novr = d->novr,
+                             .used = c->used, .plugin_builtin = d->plugin_builtin};
+    c->soils = sim_soil_set_load_status(sc, &req, &st, err, err_size);
     if (!c->soils) goto fail;
   }
   /* the rover takes the overrides nobody else did */
   for (int i = 0; i < d->novr; i++)
     if (!c->used[i]) c->rover_ovr[c->nrover_ovr++] = d->ovr[i];
   if (d->no_rover) return 0;
-  c->rover = sim_rover_load(c->rover_path, c->rover_ovr, c->nrover_ovr, err, err_size);
+  c->rover = sim_rover_load_status(c->rover_path, c->rover_ovr, c->nrover_ovr, &st, err,
+                                   err_size);
   if (!c->rover) {
     sim_case_explain_override(d, sc, c->soils, c->rover_path, c->rover_ovr, c->nrover_ovr, err,
                               err_size);
@@ -146,6 +128,7 @@ int sim_case_load(const SimCaseDef *d, SimCase *c, char *err, size_t err_size) {
   return 0;
 fail:
   sim_case_free(c);
+  c->status = st != SIM_OK ? st : SIM_EBADINPUT;
   return -1;
 }
 
@@ -175,7 +158,7 @@ int sim_case_check_speed(const SimCaseDef *d, const SimScenario *sc, const SimRo
 static void soil_keys(char *buf, size_t size) {
   size_t k = 0;
   buf[0] = 0;
-  const char *const *names = sim_soil_param_names();
+  const char *const *names = sim_soil_file_param_names();
   for (int i = 0; names[i] && k < size; i++) {
     int n = snprintf(buf + k, size - k, "%s%s", i ? ", " : "", names[i]);
     if (n > 0) k += (size_t)n;
@@ -215,9 +198,9 @@ void sim_case_explain_override(const SimCaseDef *d, const SimScenario *sc,
     if (k < err_size) k += (size_t)snprintf(err + k, err_size - k, " (%s)", keys);
     /* each model once */
     for (int i = 0; i < soils->n && k < err_size; i++) {
-      const TerraSoilModel *m = soils->model[i].m;
+      const TerraSoilModel *m = soils->plugin[i].m;
       int seen = 0;
-      for (int j = 0; j < i; j++) seen |= soils->model[j].m == m;
+      for (int j = 0; j < i; j++) seen |= soils->plugin[j].m == m;
       if (seen || m->nparam == 0) continue;
       k += (size_t)snprintf(err + k, err_size - k, ", of soil model %s (", m->name);
       for (int j = 0; j < m->nparam && k < err_size; j++)

@@ -9,14 +9,29 @@
 #include <stdlib.h>
 #include <string.h>
 
-int sim_json_fail(SimJsonCtx *c, const char *path, const char *fmt, ...) {
+#include "sim.h"
+
+static int vfail(SimJsonCtx *c, int status, const char *path, const char *fmt, va_list ap) {
   if (c->failed) return -1;
-  c->failed = 1;
+  c->failed = status;
   int k = snprintf(c->err, c->err_size, "%s: %s: ", c->file, path);
   if (k < 0 || (size_t)k >= c->err_size) return -1;
+  vsnprintf(c->err + k, c->err_size - (size_t)k, fmt, ap);
+  return -1;
+}
+
+int sim_json_fail(SimJsonCtx *c, const char *path, const char *fmt, ...) {
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(c->err + k, c->err_size - (size_t)k, fmt, ap);
+  vfail(c, SIM_EBADINPUT, path, fmt, ap);
+  va_end(ap);
+  return -1;
+}
+
+int sim_json_fail_as(SimJsonCtx *c, int status, const char *path, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vfail(c, status, path, fmt, ap);
   va_end(ap);
   return -1;
 }
@@ -63,8 +78,8 @@ cJSON *sim_json_parse_text(SimJsonCtx *c, const char *text, size_t len) {
 cJSON *sim_json_load_file(SimJsonCtx *c, const char *path) {
   FILE *f = fopen(path, "rb");
   if (!f) {
-    sim_json_fail(c, "$", "cannot open the file (%s): expected a readable JSON file",
-                  strerror(errno));
+    sim_json_fail_as(c, SIM_EIO, "$", "cannot open the file (%s): expected a readable JSON file",
+                     strerror(errno));
     return NULL;
   }
   char *buf = NULL;
@@ -76,7 +91,7 @@ cJSON *sim_json_load_file(SimJsonCtx *c, const char *path) {
       if (!nb) {
         free(buf);
         fclose(f);
-        sim_json_fail(c, "$", "out of memory reading the file");
+        sim_json_fail_as(c, SIM_ENOMEM, "$", "out of memory reading the file");
         return NULL;
       }
       buf = nb;
@@ -89,8 +104,8 @@ cJSON *sim_json_load_file(SimJsonCtx *c, const char *path) {
   fclose(f);
   if (bad) {
     free(buf);
-    sim_json_fail(c, "$", "read error (%s): expected a readable JSON file",
-                  why == EISDIR ? "it is a directory" : strerror(why));
+    sim_json_fail_as(c, SIM_EIO, "$", "read error (%s): expected a readable JSON file",
+                     why == EISDIR ? "it is a directory" : strerror(why));
     return NULL;
   }
   buf[len] = 0;
@@ -355,6 +370,54 @@ int sim_json_param(SimJsonCtx *c, SimParams *p, const cJSON *it, const char *pat
     char ex[160];
     return sim_json_fail(c, sim_json_path_key(pp, sizeof pp, path, "value"), "value %.9g: expected %s", v->valuedouble,
                          sim_params_expect_text(p, it->string, ex, sizeof ex));
+  }
+  return 0;
+}
+
+int sim_json_parameters(SimJsonCtx *c, SimParams *p, const cJSON *root, int required,
+                        const char *reserved, const char *reserved_why) {
+  const cJSON *pars = cJSON_GetObjectItemCaseSensitive(root, "parameters");
+  if (!pars) {
+    if (required)
+      return sim_json_fail(c, "$.parameters", "missing required field: expected an object of numbers");
+    return 0;
+  }
+  if (sim_json_expect_object(c, pars, "$.parameters")) return -1;
+  for (const cJSON *it = pars->child; it; it = it->next) {
+    char pp[128];
+    sim_json_path_key(pp, sizeof pp, "$.parameters", it->string);
+    if (reserved && strcmp(it->string, reserved) == 0)
+      return sim_json_fail(c, pp, "\"%s\" is reserved: %s", reserved, reserved_why);
+    if (sim_json_param(c, p, it, pp, 1)) return -1;
+  }
+  return 0;
+}
+
+int sim_json_derived(SimJsonCtx *c, SimParams *p, const cJSON *root, int numbers) {
+  char where[600], perr[1024];
+  const cJSON *der = cJSON_GetObjectItemCaseSensitive(root, "derived");
+  if (!der) return 0;
+  if (sim_json_expect_object(c, der, "$.derived")) return -1;
+  for (const cJSON *it = der->child; it; it = it->next) {
+    char pp[128];
+    sim_json_path_key(pp, sizeof pp, "$.derived", it->string);
+    snprintf(where, sizeof where, "%s: %s", c->file, pp);
+    int rc;
+    if (cJSON_IsString(it)) {
+      rc = sim_params_add_expr(p, it->string, it->valuestring, where, perr, sizeof perr);
+    } else if (numbers && cJSON_IsNumber(it)) {
+      rc = sim_params_add_value(p, it->string, it->valuedouble, 0, where, perr, sizeof perr);
+    } else {
+      char d[96];
+      sim_json_describe(it, d, sizeof d);
+      return sim_json_fail(c, pp, "value %s: expected an expression string%s", d,
+                           numbers ? " or a number" : "");
+    }
+    if (rc) {
+      c->failed = 1;
+      snprintf(c->err, c->err_size, "%s", perr);
+      return -1;
+    }
   }
   return 0;
 }

@@ -11,7 +11,7 @@ typedef struct SimJsonCtx {
   const char *file;  /* file name used in messages */
   char *err;         /* message buffer (first error wins) */
   size_t err_size;
-  int failed;        /* set on the first error */
+  int failed;        /* the first error's SimStatus (SIM_EBADINPUT unless said otherwise) */
 } SimJsonCtx;
 
 /* what a number must satisfy */
@@ -34,6 +34,10 @@ cJSON *sim_json_parse_text(SimJsonCtx *c, const char *text, size_t len);
 /* formats an error once: "<file>: <path>: <message>". returns -1. */
 int sim_json_fail(SimJsonCtx *c, const char *path, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+
+/* the same for a failure of another kind (SimStatus): out of memory, a file not read */
+int sim_json_fail_as(SimJsonCtx *c, int status, const char *path, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
 
 /* rejects keys of obj not in the NULL-terminated list `allowed`. obj must be an object. */
 int sim_json_check_keys(SimJsonCtx *c, const cJSON *obj, const char *path,
@@ -61,6 +65,14 @@ int sim_json_bool(SimJsonCtx *c, const cJSON *obj, const char *key, const char *
  * "integer": true, "unit": "m", "description": "..."} (all but value optional) whose bounds
  * every value, the file's and each --set, must keep. adds it to p. */
 int sim_json_param(SimJsonCtx *c, SimParams *p, const cJSON *it, const char *path, int settable);
+/* a file's "parameters" block: an object of entries (sim_json_param), each settable; missing,
+ * an error when required. A name equal to `reserved` (NULL: none) is refused, the message
+ * ending in reserved_why. */
+int sim_json_parameters(SimJsonCtx *c, SimParams *p, const cJSON *root, int required,
+                        const char *reserved, const char *reserved_why);
+/* a file's "derived" block, if any: an object of expression strings, and of plain numbers
+ * when `numbers` */
+int sim_json_derived(SimJsonCtx *c, SimParams *p, const cJSON *root, int numbers);
 /* after a load failed on an unknown name X (sim_params_last_unknown): when the file declares a
  * parameter Y a misspelling away that nothing uses while two or more fields use X, the error
  * is put at Y's key instead. returns 1 when it did. */

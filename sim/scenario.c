@@ -7,6 +7,7 @@
 
 #include "json_read.h"
 #include "params.h"
+#include "scenario.h"
 #include "sim.h"
 
 #define DEG (M_PI / 180.0)
@@ -81,39 +82,6 @@ static int read_gravity(SimJsonCtx *c, const SimParams *p, const cJSON *root, do
   if (sim_json_vec(c, p, root, "gravity", "$", 1, 3, NULL, g)) return -1;
   double n = sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
   if (!(n > 0)) return sim_json_fail(c, "$.gravity", "value [0, 0, 0]: expected a non-zero vector");
-  return 0;
-}
-
-static int add_params(SimJsonCtx *c, SimParams *p, const cJSON *root) {
-  char where[600], perr[1024];
-  const cJSON *pars = cJSON_GetObjectItemCaseSensitive(root, "parameters");
-  if (pars) {
-    if (sim_json_expect_object(c, pars, "$.parameters")) return -1;
-    for (const cJSON *it = pars->child; it; it = it->next) {
-      char pp[128];
-      if (sim_json_param(c, p, it, sim_json_path_key(pp, sizeof pp, "$.parameters", it->string), 1))
-        return -1;
-    }
-  }
-  const cJSON *der = cJSON_GetObjectItemCaseSensitive(root, "derived");
-  if (der) {
-    if (sim_json_expect_object(c, der, "$.derived")) return -1;
-    for (const cJSON *it = der->child; it; it = it->next) {
-      char pp[128];
-      sim_json_path_key(pp, sizeof pp, "$.derived", it->string);
-      snprintf(where, sizeof where, "%s: %s", c->file, pp);
-      if (!cJSON_IsString(it)) {
-        char d[96];
-        sim_json_describe(it, d, sizeof d);
-        return sim_json_fail(c, pp, "value %s: expected an expression string", d);
-      }
-      if (sim_params_add_expr(p, it->string, it->valuestring, where, perr, sizeof perr)) {
-        c->failed = 1;
-        snprintf(c->err, c->err_size, "%s", perr);
-        return -1;
-      }
-    }
-  }
   return 0;
 }
 
@@ -332,11 +300,11 @@ static int load_scenario(SimJsonCtx *c, const cJSON *root, const SimOverride *ov
                          int *used, SimScenario *s) {
   if (sim_json_check_keys(c, root, "$", k_keys)) return -1;
   SimParams *p = sim_params_create();
-  if (!p) return sim_json_fail(c, "$", "out of memory");
+  if (!p) return sim_json_fail_as(c, SIM_ENOMEM, "$", "out of memory");
   s->params = p;
   if (sim_json_string(c, root, "name", "$", 1, NULL, s->name, sizeof s->name)) return -1;
   if (sim_json_string(c, root, "rover", "$", 1, NULL, s->rover, sizeof s->rover)) return -1;
-  if (add_params(c, p, root)) return -1;
+  if (sim_json_parameters(c, p, root, 0, NULL, NULL) || sim_json_derived(c, p, root, 0)) return -1;
   for (int i = 0; i < novr; i++) {
     int rc = sim_params_set(p, ovr[i].name, ovr[i].value);
     if (rc == -3) {
@@ -487,12 +455,19 @@ static int load_scenario(SimJsonCtx *c, const cJSON *root, const SimOverride *ov
 }
 
 static SimScenario *finish(SimJsonCtx *c, cJSON *root, const char *name, const SimOverride *ovr,
-                           int novr, int *used) {
-  if (!root) return NULL;
+                           int novr, int *used, SimStatus *status) {
+  SimStatus st_none;
+  if (!status) status = &st_none;
+  *status = SIM_OK;
+  if (!root) {
+    *status = c->failed ? (SimStatus)c->failed : SIM_EBADINPUT;
+    return NULL;
+  }
   SimScenario *s = calloc(1, sizeof *s);
   if (!s) {
     cJSON_Delete(root);
     snprintf(c->err, c->err_size, "%s: out of memory", name);
+    *status = SIM_ENOMEM;
     return NULL;
   }
   snprintf(s->file, sizeof s->file, "%s", name);
@@ -500,23 +475,30 @@ static SimScenario *finish(SimJsonCtx *c, cJSON *root, const char *name, const S
   if (rc && s->params) sim_json_misspelt_key(c, root, s->params);
   cJSON_Delete(root);
   if (rc) {
+    *status = c->failed ? (SimStatus)c->failed : SIM_EBADINPUT;
     sim_scenario_free(s);
     return NULL;
   }
   return s;
 }
 
+SimScenario *sim_scenario_load_status(const char *path, const SimOverride *ovr, int novr,
+                                      int *used, SimStatus *status, char *err,
+                                      size_t err_size) {
+  SimJsonCtx c = {path, err, err_size, 0};
+  return finish(&c, sim_json_load_file(&c, path), path, ovr, novr, used, status);
+}
+
 SimScenario *sim_scenario_load(const char *path, const SimOverride *ovr, int novr, int *used,
                                char *err, size_t err_size) {
-  SimJsonCtx c = {path, err, err_size, 0};
-  return finish(&c, sim_json_load_file(&c, path), path, ovr, novr, used);
+  return sim_scenario_load_status(path, ovr, novr, used, NULL, err, err_size);
 }
 
 SimScenario *sim_scenario_load_text(const char *name, const char *text, size_t len,
                                     const SimOverride *ovr, int novr, int *used, char *err,
                                     size_t err_size) {
   SimJsonCtx c = {name, err, err_size, 0};
-  return finish(&c, sim_json_parse_text(&c, text, len), name, ovr, novr, used);
+  return finish(&c, sim_json_parse_text(&c, text, len), name, ovr, novr, used, NULL);
 }
 
 void sim_scenario_free(SimScenario *s) {
@@ -566,11 +548,15 @@ int sim_scenario_variant_text(const SimScenario *s, int k, char *buf, size_t siz
 }
 
 SimScenario *sim_scenario_load_variant(const char *path, int k, const SimOverride *ovr, int novr,
-                                       int *used, char *err, size_t err_size) {
-  SimScenario *s = sim_scenario_load(path, ovr, novr, used, err, err_size);
+                                       int *used, SimStatus *status, char *err,
+                                       size_t err_size) {
+  SimStatus st_none;
+  if (!status) status = &st_none;
+  SimScenario *s = sim_scenario_load_status(path, ovr, novr, used, status, err, err_size);
   if (!s || k == 0) return s;
   int n = sim_scenario_variant_count(s);
   if (k < 1 || k > n) {
+    *status = SIM_EBADINPUT;
     snprintf(err, err_size, "%s: --variant %d: expected 1 to %d (roverlab scenarios %s lists "
              "them)", path, k, n, path);
     sim_scenario_free(s);
@@ -596,7 +582,7 @@ SimScenario *sim_scenario_load_variant(const char *path, int k, const SimOverrid
   for (int i = 0; i < novr && na < (int)(sizeof all / sizeof all[0]); i++) all[na++] = ovr[i];
   int used_all[SIM_MAX_VARIANT_AXES + 64] = {0};
   sim_scenario_free(s);
-  s = sim_scenario_load(path, all, na, used_all, err, err_size);
+  s = sim_scenario_load_status(path, all, na, used_all, status, err, err_size);
   if (!s) return NULL;
   for (int i = 0; used && i < novr; i++) used[i] = used_all[nv + i];
   if (soil[0]) {
@@ -610,4 +596,71 @@ SimScenario *sim_scenario_load_variant(const char *path, int k, const SimOverrid
   }
   s->variant = k;
   return s;
+}
+
+const char *sim_scenario_name(const SimScenario *s) { return s->name; }
+const char *sim_scenario_rover(const SimScenario *s) { return s->rover; }
+const char *sim_scenario_soil(const SimScenario *s) { return s->soil; }
+const char *sim_scenario_model(const SimScenario *s) { return s->model; }
+int sim_scenario_rigid_grid(const SimScenario *s) { return s->soil_implicit; }
+int sim_scenario_has_stones(const SimScenario *s) { return s->has_stones; }
+int sim_scenario_variant(const SimScenario *s) { return s->variant; }
+int sim_scenario_variation_axes(const SimScenario *s) { return s->nvar_axis; }
+
+/* the field a key names, its name in files, and the least it may be (open or closed) */
+static double *key_field(SimScenario *s, SimScenarioKey key, const char **name) {
+  switch (key) {
+    case SIM_SCENARIO_DURATION: *name = "duration_s"; return &s->duration_s;
+    case SIM_SCENARIO_SETTLE: *name = "settle_s"; return &s->settle_s;
+    case SIM_SCENARIO_DT: *name = "dt_s"; return &s->dt_s;
+    case SIM_SCENARIO_SPEED: *name = "speed_m_s"; return &s->speed_m_s;
+    case SIM_SCENARIO_GOAL: *name = "goal_m"; return &s->goal_m;
+    case SIM_SCENARIO_TELEMETRY_HZ: *name = "telemetry_hz"; return &s->telemetry_hz;
+    case SIM_SCENARIO_MAX_WALL: *name = "max_wall_s"; return &s->max_wall_s;
+    case SIM_SCENARIO_RAMP: *name = "ramp_s"; return &s->ramp_s;
+  }
+  *name = NULL;
+  return NULL;
+}
+
+double sim_scenario_get(const SimScenario *s, SimScenarioKey key) {
+  const char *name;
+  const double *f = key_field((SimScenario *)s, key, &name);
+  return f ? *f : NAN;
+}
+
+int sim_scenario_set(SimScenario *s, SimScenarioKey key, double v, char *err, size_t err_size) {
+  const char *name;
+  double *f = key_field(s, key, &name);
+  if (!f) {
+    snprintf(err, err_size, "scenario key %d: expected a SimScenarioKey", (int)key);
+    return -1;
+  }
+  /* zero is allowed for the settling time, the speed, the goal and the ramp */
+  int nonneg = key == SIM_SCENARIO_SETTLE || key == SIM_SCENARIO_SPEED ||
+               key == SIM_SCENARIO_GOAL || key == SIM_SCENARIO_RAMP;
+  if (!isfinite(v) || (nonneg ? !(v >= 0) : !(v > 0))) {
+    snprintf(err, err_size, "%s %g: expected a %s number", name, v,
+             nonneg ? "non-negative" : "positive");
+    return -1;
+  }
+  if (key == SIM_SCENARIO_DURATION && v > SIM_MAX_DURATION_S) {
+    snprintf(err, err_size, "%s %g: expected at most %g s", name, v, SIM_MAX_DURATION_S);
+    return -1;
+  }
+  if (key == SIM_SCENARIO_DURATION && !(v > s->settle_s)) {
+    snprintf(err, err_size, "%s %g: expected more than settle_s (%g s)", name, v, s->settle_s);
+    return -1;
+  }
+  if (key == SIM_SCENARIO_SETTLE && !(v < s->duration_s)) {
+    snprintf(err, err_size, "%s %g: expected less than duration_s (%g s)", name, v,
+             s->duration_s);
+    return -1;
+  }
+  if (key == SIM_SCENARIO_DT && v > 0.05) {
+    snprintf(err, err_size, "%s %g: expected a time step of at most 0.05 s", name, v);
+    return -1;
+  }
+  *f = v;
+  return 0;
 }

@@ -9,7 +9,7 @@ function(roverlab_test name src)
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim/stability.cmake)
-# soil files (sim/soil_load.c); soil models and their plugin host (plugins/, terra/)
+# soil files (sim/soil_file.c); soil models and their plugin host (plugins/, terra/)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim/soil.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/terra/terra.cmake)
 
@@ -107,3 +107,26 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/optim/optim.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/render/render.cmake)
 # roverlab report: the page in headless Chromium, bad input
 include(${CMAKE_CURRENT_SOURCE_DIR}/report/report.cmake)
+
+# white-box tests: they check the run's, the rover's and the soil set's internal state (ODE
+# bodies, wheel-contact states, the soil table) or set scenario fields no caller may (the grid
+# cell, the solver iterations, steps beyond the file's bound), so they see sim's private
+# headers; the other tests of sim use its public headers only
+foreach(t test_interleave test_noalloc test_power test_rock test_scenarios
+          test_soft_soil test_soil_load test_soil_soak test_statics test_step test_template
+          test_tipover test_wheel_model test_convergence test_dt_sweep)
+  if(TARGET ${t})
+    target_link_libraries(${t} PRIVATE roverlab_sim_internal)
+  endif()
+endforeach()
+
+# each installed header compiles alone, with the public include folders only
+set(ROVERLAB_HEADER_CHECKS)
+foreach(h sim view wheelbed terra soil_plugin plugin_host heightfield relief stones)
+  set(src ${CMAKE_CURRENT_BINARY_DIR}/header_check_${h}.c)
+  file(GENERATE OUTPUT ${src} CONTENT "#include \"${h}.h\"\n#include \"${h}.h\"\nint header_check_${h}(void);\nint header_check_${h}(void) { return 0; }\n")
+  list(APPEND ROVERLAB_HEADER_CHECKS ${src})
+endforeach()
+add_library(roverlab_header_check OBJECT ${ROVERLAB_HEADER_CHECKS})
+target_include_directories(roverlab_header_check PRIVATE $<TARGET_PROPERTY:roverlab_static,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_options(roverlab_header_check PRIVATE ${ROVERLAB_WARNINGS})

@@ -35,9 +35,9 @@ static int soft(const char *assets) {
   SimOutcome o = sim_run_to_end(run);
   printf("soft outcome %s, max sinkage %.5f m\n", sim_outcome_name(o),
          sim_run_metrics(run)->max_sinkage_m);
-  for (int i = 0; i < sim_soils_count(c.soils); i++)
-    printf("soil %s: model %s%s\n", sim_soils_name(c.soils, i), sim_soils_model(c.soils, i),
-           sim_soils_rigid(c.soils, i) ? " (rigid)" : "");
+  for (int i = 0; i < sim_soil_set_count(c.soils); i++)
+    printf("soil %s: model %s%s\n", sim_soil_set_name(c.soils, i), sim_soil_set_model(c.soils, i),
+           sim_soil_set_rigid(c.soils, i) ? " (rigid)" : "");
   int rc = (o == SIM_UNSTABLE || o == SIM_RUNNING) ? 1 : 0;
   sim_run_free(run);
   sim_case_free(&c);
@@ -62,8 +62,16 @@ int main(int argc, char **argv) {
     sim_scenario_free(sc);
     return 2;
   }
-  sc->duration_s = 3; /* keep the test short; the scenario's settle_s is 2 s */
-  if (sc->settle_s >= sc->duration_s) sc->settle_s = 0.5 * sc->duration_s;
+  /* keep the test short; the scenario's settle_s is 2 s */
+  if (sim_scenario_get(sc, SIM_SCENARIO_SETTLE) >= 3 &&
+      sim_scenario_set(sc, SIM_SCENARIO_SETTLE, 1.5, err, sizeof err)) {
+    fprintf(stderr, "consumer: %s\n", err);
+    return 2;
+  }
+  if (sim_scenario_set(sc, SIM_SCENARIO_DURATION, 3, err, sizeof err)) {
+    fprintf(stderr, "consumer: %s\n", err);
+    return 2;
+  }
   SimRun *run = sim_run_create(rv, sc, NULL, err, sizeof err);
   if (!run) {
     fprintf(stderr, "consumer: %s\n", err);

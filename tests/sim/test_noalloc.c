@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "ensure.h"
+#include "run_internal.h"
 #include "testutil.h"
 
 extern void *__libc_malloc(size_t);
@@ -61,7 +62,7 @@ static void check(const char *family, const char *scenario, double skip_s) {
   }
   sim_run_free(run);
   fclose(f);
-  sim_soils_free(soils);
+  sim_soil_set_free(soils);
   sim_scenario_free(sc);
   sim_rover_free(rv);
 }

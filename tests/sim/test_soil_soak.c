@@ -12,6 +12,7 @@
 #include <time.h>
 
 #include "ensure.h"
+#include "run_internal.h"
 #include "testutil.h"
 
 static const char *const k_soils[] = {"lete_sand",    "dry_sand",      "clayey_soil", "lunar_nominal",
@@ -86,7 +87,7 @@ static double soak(const SimRover *rv, const char *soil) {
   ENSURE(share < MAX_WARNING_SHARE);
   ENSURE(isfinite(m->max_sinkage_m) && isfinite(m->mean_slip));
   sim_run_free(run);
-  sim_soils_free(soils);
+  sim_soil_set_free(soils);
   sim_scenario_free(sc);
   return wall;
 }

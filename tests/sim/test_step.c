@@ -11,6 +11,7 @@
 #include <stdio.h>
 
 #include "ensure.h"
+#include "run_internal.h"
 #include "testutil.h"
 
 static SimOutcome climb(const char *family, double diameters, double mu, double *dist) {

@@ -1,5 +1,5 @@
-/* soils.c - loading a scenario's soils and their models. */
-#include "soils.h"
+/* soil_set.c - loading a scenario's soils and their models. */
+#include "soil_set.h"
 
 #include <dirent.h>
 #include <math.h>
@@ -7,15 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
-
-const char *sim_soil_path(const char *assets_dir, const char *name, char *buf, size_t size) {
-  size_t n = strlen(name);
-  if (strchr(name, '/') || (n > 5 && strcmp(name + n - 5, ".json") == 0))
-    snprintf(buf, size, "%s", name);
-  else
-    snprintf(buf, size, "%s/soils/%s.json", assets_dir ? assets_dir : ".", name);
-  return buf;
-}
 
 /* --textbook: the classic steady-state Wong-Reece solution. These model parameters are set
  * to these values where the model has them: no rebound (exit angle 0), no slip-sinkage (also
@@ -27,25 +18,22 @@ static const struct {
 } k_textbook[] = {{"rebound", 0},  {"slip_sinkage", 0}, {"bulldozing", 0}, {"grousers", 0},
                   {"skid_sinkage", 0}, {"peak_slip", 1}, {NULL, 0}};
 
-static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req,
+static int add_soil(SimSoilSet *set, const char *name, const SimSoilSetRequest *req,
                     const char *origin, char *err, size_t err_size);
 
 /* a soil named in a scenario file: a relative path is relative to that file's folder; origin
  * is the JSON path that names it */
 static int add_scenario_soil(SimSoilSet *set, const SimScenario *sc, const char *name,
-                             const SimSoilRequest *req, const char *path, char *err,
+                             const SimSoilSetRequest *req, const char *path, char *err,
                              size_t err_size) {
   char origin[600];
   if (path[0] == '$') snprintf(origin, sizeof origin, "%s: %s: value \"%s\"", sc->file, path, name);
   else snprintf(origin, sizeof origin, "%s \"%s\"", path[0] ? path : "soil", name);
   /* a soil the caller gave (--soil) is not relative to the scenario */
   if (path[0] && path[0] != '$') return add_soil(set, name, req, origin, err, err_size);
-  const char *slash = strrchr(sc->file, '/');
-  size_t n = strlen(name);
-  int is_path = strchr(name, '/') || (n > 5 && strcmp(name + n - 5, ".json") == 0);
-  if (!is_path || name[0] == '/' || !slash) return add_soil(set, name, req, origin, err, err_size);
+  if (sim_path_is_name(name)) return add_soil(set, name, req, origin, err, err_size);
   char joined[600];
-  snprintf(joined, sizeof joined, "%.*s/%s", (int)(slash - sc->file), sc->file, name);
+  sim_path_resolve(name, sc->file, NULL, NULL, joined, sizeof joined);
   return add_soil(set, joined, req, origin, err, err_size);
 }
 
@@ -81,7 +69,7 @@ static void list_soils(const char *assets_dir, char *buf, size_t size) {
   }
 }
 
-static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req,
+static int add_soil(SimSoilSet *set, const char *name, const SimSoilSetRequest *req,
                     const char *origin, char *err, size_t err_size) {
   for (int i = 0; i < set->n; i++)
     if (strcmp(set->soil[i].name, name) == 0 || strcmp(set->soil[i].file, name) == 0) return i;
@@ -92,11 +80,10 @@ static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req
   }
   int i = set->n;
   char path[600];
-  SimSoil *s = &set->soil[i];
-  sim_soil_path(req->assets_dir, name, path, sizeof path);
+  SimSoilFile *s = &set->soil[i];
+  sim_path_resolve(name, NULL, req->assets_dir, "soils", path, sizeof path);
   if (access(path, F_OK) != 0) {
-    size_t n = strlen(name);
-    if (!strchr(name, '/') && !(n > 5 && strcmp(name + n - 5, ".json") == 0)) {
+    if (sim_path_is_name(name)) {
       char list[700];
       list_soils(req->assets_dir, list, sizeof list);
       snprintf(err, err_size, "%s: unknown soil (no file %s): expected one of %s (the soils in "
@@ -107,11 +94,11 @@ static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req
     }
     return -1;
   }
-  if (sim_soil_load(path, s, err, err_size)) return -1;
+  if (sim_soil_file_load_status(path, s, &set->status, err, err_size)) return -1;
   const char *model = s->model;
   if (req->model && *req->model && strcmp(s->model, "rigid") != 0) model = req->model;
   char merr[1536];
-  if (terra_model_open(&set->model[i], model, req->plugin_dirs, merr, sizeof merr)) {
+  if (terra_plugin_open(&set->plugin[i], model, req->plugin_dirs, merr, sizeof merr)) {
     if (model == req->model)
       snprintf(err, err_size, "--model \"%s\": %s", model, merr);
     else
@@ -119,10 +106,10 @@ static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req
     return -1;
   }
   set->n++;
-  TerraSoilEntry *e = &set->table.e[i];
+  TerraSoilTableEntry *e = &set->table.e[i];
   memcpy(e->name, s->name, sizeof e->name);
   e->name[sizeof e->name - 1] = 0;
-  e->model = set->model[i].m;
+  e->model = set->plugin[i].m;
   terra_model_param_defaults(e->model, e->param);
   if (req->textbook)
     for (int k = 0; k_textbook[k].name; k++) {
@@ -131,7 +118,7 @@ static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req
     }
   /* overrides: soil parameters, then model parameters */
   for (int k = 0; k < req->novr; k++) {
-    int rc = sim_soil_set(s, req->ovr[k].name, req->ovr[k].value, err, err_size);
+    int rc = sim_soil_file_set(s, req->ovr[k].name, req->ovr[k].value, err, err_size);
     if (rc < 0) return -1;
     int pi = terra_model_param_index(e->model, req->ovr[k].name);
     if (pi >= 0) {
@@ -166,16 +153,30 @@ static int add_soil(SimSoilSet *set, const char *name, const SimSoilRequest *req
   return i;
 }
 
-SimSoilSet *sim_soils_load(const SimScenario *sc, const SimSoilRequest *req, char *err,
-                           size_t err_size) {
+SimSoilSet *sim_soil_set_load_status(const SimScenario *sc, const SimSoilSetRequest *req,
+                                     SimStatus *status, char *err, size_t err_size) {
+  SimStatus st_none;
+  if (!status) status = &st_none;
+  *status = SIM_OK;
+  /* no folders given: the search path */
+  char pbuf[4096];
+  const char *dirs[16];
+  SimSoilSetRequest with_dirs = *req;
+  if (!with_dirs.plugin_dirs) {
+    terra_plugin_search_path(req->plugin_builtin, pbuf, sizeof pbuf, dirs, 16);
+    with_dirs.plugin_dirs = dirs;
+  }
+  req = &with_dirs;
   SimSoilSet *set = calloc(1, sizeof *set);
   if (!set) {
     snprintf(err, err_size, "out of memory");
+    *status = SIM_ENOMEM;
     return NULL;
   }
   const char *base = req->soil && *req->soil ? req->soil : (sc ? sc->soil : "");
   if (!*base) {
     snprintf(err, err_size, "no soil: expected a soil name (--soil) or a scenario with one");
+    *status = SIM_EBADINPUT;
     free(set);
     return NULL;
   }
@@ -197,28 +198,40 @@ SimSoilSet *sim_soils_load(const SimScenario *sc, const SimSoilRequest *req, cha
   }
   return set;
 fail:
-  sim_soils_free(set);
+  *status = set->status ? (SimStatus)set->status : SIM_EBADINPUT;
+  sim_soil_set_free(set);
   return NULL;
 }
 
-void sim_soils_free(SimSoilSet *set) {
+SimSoilSet *sim_soil_set_load(const SimScenario *sc, const SimSoilSetRequest *req, char *err,
+                              size_t err_size) {
+  return sim_soil_set_load_status(sc, req, NULL, err, err_size);
+}
+
+void sim_soil_set_free(SimSoilSet *set) {
   if (!set) return;
   for (int i = 0; i < TERRA_MAX_SOILS; i++)
-    if (set->model[i].dl) terra_model_close(&set->model[i]);
+    if (set->plugin[i].dl) terra_plugin_close(&set->plugin[i]);
   free(set);
 }
 
-int sim_soils_count(const SimSoilSet *set) { return set ? set->n : 0; }
+int sim_soil_set_count(const SimSoilSet *set) { return set ? set->n : 0; }
 
-const char *sim_soils_name(const SimSoilSet *set, int i) {
+const char *sim_soil_set_name(const SimSoilSet *set, int i) {
   return set && i >= 0 && i < set->n ? set->soil[i].name : NULL;
 }
 
-const char *sim_soils_model(const SimSoilSet *set, int i) {
+const char *sim_soil_set_model(const SimSoilSet *set, int i) {
   return set && i >= 0 && i < set->n ? set->table.e[i].model->name : NULL;
 }
 
-int sim_soils_rigid(const SimSoilSet *set, int i) {
+int sim_soil_set_slice(const SimSoilSet *set, int i, const TerraSliceIn *in, TerraSliceOut *out) {
+  if (!set || i < 0 || i >= set->n) return -1;
+  const TerraSoilTableEntry *e = &set->table.e[i];
+  return e->model->slice(&e->soil, e->param, in, out);
+}
+
+int sim_soil_set_rigid(const SimSoilSet *set, int i) {
   if (!set || i < 0 || i >= set->n) return -1;
   return (set->table.e[i].model->flags & TERRA_MODEL_RIGID) != 0;
 }

@@ -23,19 +23,22 @@
  * - Loading (rovers, templates, scenarios, soils) and building from a template are not
  *   reentrant: libmatheval parses with global state, and a template's expressions hold the
  *   values of the build under way. One thread at a time.
- * - A loaded rover, scenario or soil set is never written after loading: several threads may
- *   read it, and several runs may share it. */
+ * - A loaded rover, scenario or soil set is never written by the runs that read it: several
+ *   threads may read it, and several runs may share it (a scenario's sim_scenario_set belongs
+ *   before its runs are created). */
 #ifndef ROVERLAB_SIM_H
 #define ROVERLAB_SIM_H
 #include <signal.h>
 #include <stddef.h>
 #include <stdio.h>
 
+#include "soil_plugin.h"
 #include "terra.h"
 #include "relief.h"
 #include "stones.h"
 
 #define SIM_OVERRIDE_NAME_MAX 64
+#define SIM_MAX_WHEELS 8        /* wheels of one rover */
 #define SIM_MAX_PATCHES 7
 #define SIM_MAX_DRAWBAR 16
 #define SIM_MAX_VARIANT_AXES 6
@@ -50,6 +53,32 @@ typedef struct SimOverride {
 /* parses "name=value" into o; returns 0, or -1 with err filled. */
 int sim_override_parse(const char *text, SimOverride *o, char *err, size_t err_size);
 
+/* ---- status --------------------------------------------------------------------------- */
+/* why a load failed, beside its message. The loaders keep their "NULL / -1 with err" form;
+ * their *_status forms (and SimCase.status) also say which kind of failure it was. */
+typedef enum SimStatus {
+  SIM_OK = 0,
+  SIM_EBADINPUT = 1,  /* a file or value is not valid: err names it and what was expected */
+  SIM_ENOCONVERGE,    /* no solution was found (the rover's mass fixed point) */
+  SIM_ENOMEM,         /* out of memory */
+  SIM_EIO             /* a file could not be opened or read */
+} SimStatus;
+/* "ok", "bad input", "no convergence", "out of memory", "i/o error"; NULL otherwise */
+const char *sim_status_name(SimStatus s);
+
+/* ---- file names ----------------------------------------------------------------------- */
+/* 1 when s names an asset (no '/', not ending in ".json"), 0 when it is a path */
+int sim_path_is_name(const char *s);
+
+/* where a file is, into out (size bytes): "a name or a path, relative to the file".
+ * With kind given, a name is the asset <assets_dir>/<kind>/<name>.json (assets_dir NULL: the
+ * current folder). Otherwise, and for a path, an absolute path is itself and a relative one is
+ * taken from the folder of `file` (NULL, or a file without a folder: the current folder).
+ * returns -1 when a name has no readable file (out still holds where it was looked for), else
+ * the length of the whole path (size or more: out was cut). */
+int sim_path_resolve(const char *name, const char *file, const char *assets_dir,
+                     const char *kind, char *out, size_t size);
+
 /* ---- rover ---------------------------------------------------------------------------- */
 typedef struct SimRover SimRover;
 
@@ -59,6 +88,9 @@ SimRover *sim_rover_load(const char *path, const SimOverride *ovr, int novr, cha
 /* the same from text in memory; `name` stands for the file in messages. */
 SimRover *sim_rover_load_text(const char *name, const char *text, size_t len,
                               const SimOverride *ovr, int novr, char *err, size_t err_size);
+/* sim_rover_load that also says why it failed (status may be NULL; SIM_OK on success) */
+SimRover *sim_rover_load_status(const char *path, const SimOverride *ovr, int novr,
+                                SimStatus *status, char *err, size_t err_size);
 void sim_rover_free(SimRover *r);
 
 const char *sim_rover_family(const SimRover *r);
@@ -95,11 +127,19 @@ typedef struct SimRoverTemplate SimRoverTemplate;
 SimRoverTemplate *sim_rover_template_load(const char *path, char *err, size_t err_size);
 SimRoverTemplate *sim_rover_template_load_text(const char *name, const char *text, size_t len,
                                                char *err, size_t err_size);
+/* sim_rover_template_load that also says why it failed (status may be NULL) */
+SimRoverTemplate *sim_rover_template_load_status(const char *path, SimStatus *status, char *err,
+                                                 size_t err_size);
 void sim_rover_template_free(SimRoverTemplate *t);
 /* a design from named values (--set semantics: unknown names, derived names and values out of
  * bounds are errors); NULL with err on failure */
 SimRover *sim_rover_template_build(const SimRoverTemplate *t, const SimOverride *ovr, int novr,
                                    char *err, size_t err_size);
+/* the same, saying why it failed (status may be NULL): SIM_ENOCONVERGE when the mass fixed
+ * point finds no total mass, SIM_EBADINPUT for values the file does not allow */
+SimRover *sim_rover_template_build_status(const SimRoverTemplate *t, const SimOverride *ovr,
+                                          int novr, SimStatus *status, char *err,
+                                          size_t err_size);
 /* the parameters by index 0..count-1, in the file's order: name, index of a name (-1 when
  * none), the file's value (NAN beyond the count) */
 int sim_rover_template_param_count(const SimRoverTemplate *t);
@@ -111,84 +151,14 @@ const char *sim_rover_template_family(const SimRoverTemplate *t);
  * differ from the file's are checked and reported as --set values would be */
 SimRover *sim_rover_template_build_values(const SimRoverTemplate *t, const double *values,
                                           char *err, size_t err_size);
+SimRover *sim_rover_template_build_values_status(const SimRoverTemplate *t, const double *values,
+                                                 SimStatus *status, char *err,
+                                                 size_t err_size);
 
 /* ---- scenario ------------------------------------------------------------------------- */
-typedef struct SimScenario {
-  char name[64];
-  char file[512];
-  char rover[256];        /* rover family name or file */
-  TerraGround ground;
-  double mu;              /* Coulomb friction, rover-ground */
-  double gravity[3];      /* [m/s^2], world */
-  double duration_s;      /* simulated time including settling */
-  double settle_s;        /* wheels held still at the start; metrics start after it */
-  double dt_s;            /* time step */
-  double speed_m_s;       /* commanded forward speed */
-  double ramp_s;          /* speed ramp after settling */
-  double start[3];        /* rover reference point (x, y, height above ground) [m] */
-  double start_yaw_rad;
-  double telemetry_hz;    /* telemetry rows per simulated second */
-  double goal_m;          /* distance that completes the run; 0 = run for the duration */
-  double stuck_window_s;  /* stuck: progress below stuck_fraction * speed over this window */
-  double stuck_fraction;
-  double tipped_deg;      /* tipped: chassis up axis this far from vertical */
-  double max_wall_s;      /* timeout: wall-clock limit [s] (SIM_DEFAULT_MAX_WALL_S) */
-  int solver_direct;      /* 1: ODE's direct LCP solver (dWorldStep), the default: the exact
-                             solution of each step's contact and joint problem; 0: QuickStep's
-                             iterations (solver "iterative", cheaper, not converged on rigid
-                             climbs: see README) */
-  int solver_iterations;  /* QuickStep iterations (solver "iterative") */
-  int servo_held_joints;  /* 1: position-held joints are ODE hinges with servos;
-                             0: welded (their bodies merged) while their target is fixed */
-  /* soft ground: a deformable heightfield over the ground, of soil `soil` with patches of
-   * others; soil[0] == 0 means rigid ground everywhere (Coulomb friction mu) */
-  char soil[512];         /* soil name (assets/soils) or file */
-  char model[64];         /* soil model overriding the soils' own, "" = theirs */
-  int npatch;
-  struct {
-    double x_m[2], y_m[2]; /* axis-aligned rectangle, world */
-    char soil[64];
-  } patch[SIM_MAX_PATCHES];
-  double terrain_length_m, terrain_width_m, terrain_cell_m;
-  double terrain_centre[2];
-  int slices;             /* lateral slices per wheel */
-  double berm_fraction;   /* share of displaced soil pushed ahead of a wheel */
-  /* relief added to the grid: none, a Gaussian random surface, or an elevation model */
-  enum { SIM_RELIEF_NONE = 0, SIM_RELIEF_GAUSSIAN, SIM_RELIEF_DEM } relief;
-  TerraGaussianSpec gaussian;
-  char dem_file[512];
-  double dem_cell_m, dem_z0_m, dem_range_m, dem_origin[2];
-  /* stones: rigid convex hulls on the ground */
-  int has_stones;
-  TerraStoneSpec stones;
-  double stone_mu;        /* Coulomb friction, wheel or chassis on stone */
-  int soil_implicit;      /* the grid is rigid ground ("hard") made for relief or edges; its
-                             contacts use mu */
-  /* variations: axes expanded into numbered instances (their cartesian product) */
-  int nvar_axis;
-  struct {
-    char name[SIM_OVERRIDE_NAME_MAX]; /* a scenario parameter, or "soil" / "gravity" */
-    int nvalue;
-    double value[SIM_MAX_VARIANT_VALUES];
-    char text[SIM_MAX_VARIANT_VALUES][32]; /* for soil and gravity */
-  } var_axis[SIM_MAX_VARIANT_AXES];
-  int variant;            /* the instance loaded, 0 = the scenario as written */
-  /* the initial state: the rover moving at init_speed (wheels rolling), and hinge joints
-   * turned from their nominal angle (the suspension's initial pose) */
-  double init_speed_m_s;
-  int ninit_joint;
-  struct {
-    char name[64];
-    double angle_rad;
-  } init_joint[16];
-  /* drawbar pull: a horizontal load on the chassis against the travel, in stages */
-  int ndrawbar;
-  double drawbar_N[SIM_MAX_DRAWBAR];
-  double drawbar_stage_s;
-  void *params;           /* the scenario's own parameters (SimParams) */
-  char soil_origin[48];   /* where `soil` comes from, for messages: "$.soil",
-                             "$.variations.soil[k]", or "" when set by the caller (--soil) */
-} SimScenario;
+/* a loaded scenario, opaque: read it through the functions below, change what a caller may
+ * change through sim_scenario_set (checked as the file's values are) */
+typedef struct SimScenario SimScenario;
 
 /* loads a scenario. Overrides whose names are scenario parameters are applied and flagged in
  * used[i] (may be NULL); the others are left for the rover. */
@@ -197,17 +167,56 @@ SimScenario *sim_scenario_load(const char *path, const SimOverride *ovr, int nov
 SimScenario *sim_scenario_load_text(const char *name, const char *text, size_t len,
                                     const SimOverride *ovr, int novr, int *used, char *err,
                                     size_t err_size);
+/* sim_scenario_load that also says why it failed (status may be NULL; SIM_OK on success) */
+SimScenario *sim_scenario_load_status(const char *path, const SimOverride *ovr, int novr,
+                                      int *used, SimStatus *status, char *err,
+                                      size_t err_size);
 void sim_scenario_free(SimScenario *s);
 /* the scenario's own parameters (those --set can change), comma-separated into buf; returns
  * their number */
 int sim_scenario_param_names(const SimScenario *s, char *buf, size_t size);
+
+/* what the scenario says: its name, the rover it names (family or file), its soil ("" on
+ * rigid ground), 1 when its terrain grid is rigid ground made only for relief or edges, 1 when
+ * it has stones, the variant loaded (0: as written), its number of variation axes */
+const char *sim_scenario_name(const SimScenario *s);
+const char *sim_scenario_rover(const SimScenario *s);
+const char *sim_scenario_soil(const SimScenario *s);
+/* the soil model the scenario puts in place of its soils' own ("" for theirs) */
+const char *sim_scenario_model(const SimScenario *s);
+int sim_scenario_rigid_grid(const SimScenario *s);
+int sim_scenario_has_stones(const SimScenario *s);
+int sim_scenario_variant(const SimScenario *s);
+int sim_scenario_variation_axes(const SimScenario *s);
+
+/* the numbers a caller may read and change */
+typedef enum SimScenarioKey {
+  SIM_SCENARIO_DURATION = 0, /* duration_s: simulated time including settling, > settle_s and
+                                at most SIM_MAX_DURATION_S [s] */
+  SIM_SCENARIO_SETTLE,       /* settle_s: wheels held still at the start, >= 0 and less than
+                                duration_s [s] */
+  SIM_SCENARIO_DT,           /* dt_s: the time step, > 0 and at most 0.05 s */
+  SIM_SCENARIO_SPEED,        /* speed_m_s: the commanded forward speed, >= 0 [m/s] */
+  SIM_SCENARIO_GOAL,         /* goal_m: distance that completes the run, >= 0 (0: none) [m] */
+  SIM_SCENARIO_TELEMETRY_HZ, /* telemetry rows per simulated second, > 0 */
+  SIM_SCENARIO_MAX_WALL,     /* max_wall_s: the wall-clock limit, > 0 [s] */
+  SIM_SCENARIO_RAMP          /* ramp_s: the speed ramp after settling, >= 0 [s] */
+} SimScenarioKey;
+/* the value of key; NAN for an unknown key */
+double sim_scenario_get(const SimScenario *s, SimScenarioKey key);
+/* sets key to value after the checks above; returns 0, or -1 with err ("duration_s 1: expected
+ * more than settle_s (2 s)") and the scenario unchanged. A scenario a run was created from must
+ * not be changed while the run lives. */
+int sim_scenario_set(SimScenario *s, SimScenarioKey key, double value, char *err,
+                     size_t err_size);
 
 /* variations: the number of instances (1 without), a line describing instance k (1-based),
  * and loading instance k of a file (0: as written), the user's overrides on top */
 int sim_scenario_variant_count(const SimScenario *s);
 int sim_scenario_variant_text(const SimScenario *s, int k, char *buf, size_t size);
 SimScenario *sim_scenario_load_variant(const char *path, int k, const SimOverride *ovr, int novr,
-                                       int *used, char *err, size_t err_size);
+                                       int *used, SimStatus *status, char *err,
+                                       size_t err_size);
 
 /* ---- run ------------------------------------------------------------------------------ */
 typedef enum SimOutcome {
@@ -221,6 +230,17 @@ typedef enum SimOutcome {
   SIM_INTERRUPTED     /* stopped from outside (SimRunOptions.stop) */
 } SimOutcome;
 const char *sim_outcome_name(SimOutcome o);
+/* a wheel's contact state (telemetry w{i}_contact, SimViewWheel.contact): in the air, on soft
+ * soil, rolling or slipping on rigid ground (the tangential force on the friction cone), on a
+ * stone */
+typedef enum SimContactState {
+  SIM_CONTACT_NONE = 0,
+  SIM_CONTACT_SOIL,
+  SIM_CONTACT_ROLLING,
+  SIM_CONTACT_SLIPPING,
+  SIM_CONTACT_ROCK,
+  SIM_CONTACT_STATES
+} SimContactState;
 /* "none", "soil", "rolling", "slipping", "rock" for 0..4; NULL otherwise */
 const char *sim_contact_state_name(int state);
 
@@ -229,9 +249,10 @@ const char *sim_contact_state_name(int state);
 typedef struct SimSoilSet SimSoilSet;
 
 /* what to load: soil files are "<assets>/soils/<name>.json" unless the name is a path */
-typedef struct SimSoilRequest {
+typedef struct SimSoilSetRequest {
   const char *assets_dir;
-  const char *const *plugin_dirs;  /* NULL-terminated folders searched for models, in order */
+  const char *const *plugin_dirs;  /* NULL-terminated folders searched for models, in order;
+                                      NULL: $ROVERLAB_PLUGIN_PATH, then plugin_builtin */
   const char *soil;                /* replaces the scenario's base soil when not NULL/"" */
   const char *model;               /* replaces every soft soil's model when not NULL/"" */
   int textbook;                    /* the classic steady-state solution: no rebound, no
@@ -239,20 +260,27 @@ typedef struct SimSoilRequest {
   const SimOverride *ovr;          /* soil and model parameters by name */
   int novr;
   int *used;                       /* flags the overrides applied (may be NULL) */
-} SimSoilRequest;
+  const char *plugin_builtin;      /* the folder of the built-in models (may be NULL) */
+} SimSoilSetRequest;
 
 /* loads the soils the scenario names (NULL scenario: only req->soil). returns NULL with err on
  * a bad soil file, an unknown or refused model, a model parameter out of its bounds. */
-SimSoilSet *sim_soils_load(const SimScenario *sc, const SimSoilRequest *req, char *err,
-                           size_t err_size);
-void sim_soils_free(SimSoilSet *set);
+SimSoilSet *sim_soil_set_load(const SimScenario *sc, const SimSoilSetRequest *req, char *err,
+                              size_t err_size);
+/* the same, saying why it failed (status may be NULL; SIM_OK on success) */
+SimSoilSet *sim_soil_set_load_status(const SimScenario *sc, const SimSoilSetRequest *req,
+                                     SimStatus *status, char *err, size_t err_size);
+void sim_soil_set_free(SimSoilSet *set);
 /* the soil set's soils: how many, soil i's name, the name of the soil-contact model it uses,
  * and whether that model is rigid ground (Coulomb contact in the multibody step). NULL / -1
  * for an index out of range; a NULL set has no soil */
-int sim_soils_count(const SimSoilSet *set);
-const char *sim_soils_name(const SimSoilSet *set, int i);
-const char *sim_soils_model(const SimSoilSet *set, int i);
-int sim_soils_rigid(const SimSoilSet *set, int i);
+int sim_soil_set_count(const SimSoilSet *set);
+const char *sim_soil_set_name(const SimSoilSet *set, int i);
+const char *sim_soil_set_model(const SimSoilSet *set, int i);
+int sim_soil_set_rigid(const SimSoilSet *set, int i);
+/* one slice of soil i by its model (soil_plugin.h), as the wheel contact asks for it; the
+ * model's return code, -1 for an index out of range */
+int sim_soil_set_slice(const SimSoilSet *set, int i, const TerraSliceIn *in, TerraSliceOut *out);
 
 /* ---- case assembly -------------------------------------------------------------------- */
 /* A case: a scenario (and variant), its soils with their models, and a rover, the overrides
@@ -294,12 +322,13 @@ typedef struct SimCase {
   int used[SIM_CASE_MAX_OVERRIDES]; /* 1: def->ovr[i] went to the scenario or the soils */
   SimOverride rover_ovr[SIM_CASE_MAX_OVERRIDES]; /* the others, for the rover */
   int nrover_ovr;
+  SimStatus status;           /* SIM_OK, or why sim_case_load failed */
 } SimCase;
 
 /* loads and validates a case: every check of roverlab sim on its inputs (unknown scenario,
  * rover or parameter names with every name the case knows, a duration not beyond settling, a
  * step of at most 0.05 s, a speed beyond the motors' top speed). Returns 0, or -1 with err
- * filled and c cleared. */
+ * filled and c cleared but for c->status, which says what kind of failure it was. */
 int sim_case_load(const SimCaseDef *def, SimCase *c, char *err, size_t err_size);
 void sim_case_free(SimCase *c);
 /* the commanded speed against rover rv's motors: 0, or -1 with err naming where the speed
@@ -316,7 +345,7 @@ void sim_case_explain_override(const SimCaseDef *def, const SimScenario *sc,
 typedef struct SimRunOptions {
   FILE *telemetry;        /* CSV stream, or NULL for none (metrics only) */
   int lock_passive;       /* passive joints held rigid (tests) */
-  const SimSoilSet *soils; /* the scenario's soils (sim_soils_load); required when it has one */
+  const SimSoilSet *soils; /* the scenario's soils (sim_soil_set_load); required when it has one */
   /* when not NULL and non-zero (a signal handler may set it), the run ends after the step
    * under way with outcome "interrupted", its last telemetry row complete */
   const volatile sig_atomic_t *stop;
