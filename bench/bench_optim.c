@@ -6,8 +6,12 @@
  * HV* is the hypervolume of the whole true front with that reference point:
  *   ZDT1 1.21 - 1/3 (the area under f2 = 1 - sqrt(f1)) = 0.876667,
  *   ZDT2 1.21 - 2/3 = 0.543333, ZDT3 1.331763 (its front's pieces reach f2 = -0.773),
- *   DTLZ2 1.1^3 - pi/6 (the unit sphere's octant) = 0.807401.
- * usage: bench_optim [seeds] [--quick] */
+ *   DTLZ2 1.1^3 - pi/6 (the unit sphere's octant) = 0.807401;
+ * and TNK (no target) with its benchmark's reference point 1.2: HV* = 0.655039, the area under
+ * the feasible region's lower-left boundary, integrated numerically (x1 steps of 2e-5, the
+ * boundary's x2 by bisection to 1e-12; 0.655021 at a quarter of the resolution).
+ * usage: bench_optim [seeds] [problem] [--alpha=A]: one problem prints every seed's value;
+ * --alpha sets "alpha_domination" (0: Pareto ranking, the search before it) */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -36,11 +40,14 @@ static int cmp_double(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
+static double g_alpha = -1; /* --alpha, < 0: the problem's default */
+
 static OptimProblem *bench_problem(const char *name, long evals, int pop) {
-  char text[512], err[1024];
+  char text[512], err[1024], extra[64] = "";
+  if (g_alpha >= 0) snprintf(extra, sizeof extra, ", \"alpha_domination\": %.17g", g_alpha);
   snprintf(text, sizeof text,
-           "{\"benchmark\": \"%s\", \"algorithm\": {\"population\": %d, \"evaluations\": %ld}}",
-           name, pop, evals);
+           "{\"benchmark\": \"%s\", \"algorithm\": {\"population\": %d, \"evaluations\": %ld%s}}",
+           name, pop, evals, extra);
   OptimProblem *p = optim_problem_parse(name, text, strlen(text), err, sizeof err);
   if (!p) fprintf(stderr, "bench_optim: %s\n", err);
   return p;
@@ -59,7 +66,8 @@ int main(int argc, char **argv) {
   int nseeds = 11;
   const char *only = NULL; /* one problem's quality figures only, with every seed's value */
   for (int i = 1; i < argc; i++) {
-    if (atoi(argv[i]) > 0) nseeds = atoi(argv[i]);
+    if (strncmp(argv[i], "--alpha=", 8) == 0) g_alpha = atof(argv[i] + 8);
+    else if (atoi(argv[i]) > 0) nseeds = atoi(argv[i]);
     else only = argv[i];
   }
   char dir[] = "/tmp/bench_optim_XXXXXX";
@@ -67,13 +75,14 @@ int main(int argc, char **argv) {
   char err[2048];
 
   /* ---- quality: HV / HV* over seeds ---- */
-  const char *names[] = {"zdt1", "zdt2", "zdt3", "dtlz2"};
-  const double hvstar[] = {0.876667, 0.543333, 1.331763, 0.807401};
-  const double target[] = {0.97, 0.93, 0.975, 0.90};
-  printf("HV/HV* at 10,000 evaluations, population 100, reference 1.1, %d seeds\n", nseeds);
+  const char *names[] = {"zdt1", "zdt2", "zdt3", "dtlz2", "tnk"};
+  const double hvstar[] = {0.876667, 0.543333, 1.331763, 0.807401, 0.655039};
+  const double target[] = {0.97, 0.93, 0.975, 0.90, NAN};
+  printf("HV/HV* at 10,000 evaluations, population 100, reference 1.1 (TNK 1.2), %d seeds%s\n",
+         nseeds, g_alpha >= 0 ? (g_alpha > 0 ? ", alpha_domination as given" : ", Pareto ranking") : "");
   printf("%-6s %8s %8s %8s %8s %7s  %s\n", "", "median", "worst", "best", "target", "s/run",
          "worst >= 0.95 median");
-  for (int b = 0; b < 4; b++) {
+  for (int b = 0; b < 5; b++) {
     if (only && strcmp(only, names[b]) != 0) continue;
     double *r = malloc(sizeof(double) * (size_t)nseeds), t = 0;
     for (int k = 0; k < nseeds; k++) {
@@ -97,8 +106,10 @@ int main(int argc, char **argv) {
     }
     qsort(r, (size_t)nseeds, sizeof *r, cmp_double);
     double med = r[nseeds / 2];
-    printf("%-6s %8.4f %8.4f %8.4f %8.3f %7.2f  %s\n", names[b], med, r[0], r[nseeds - 1],
-           target[b], t / nseeds, r[0] >= 0.95 * med ? "yes" : "NO");
+    char tg[16] = "-";
+    if (!isnan(target[b])) snprintf(tg, sizeof tg, "%.3f", target[b]);
+    printf("%-6s %8.4f %8.4f %8.4f %8s %7.2f  %s\n", names[b], med, r[0], r[nseeds - 1], tg,
+           t / nseeds, r[0] >= 0.95 * med ? "yes" : "NO");
     free(r);
   }
   if (only) return 0;

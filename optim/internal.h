@@ -55,6 +55,18 @@ void optim_sort_work_free(OptimSortWork *w);
 int optim_nondominated_sort(OptimSortWork *w, int n, int m, const double *f, const double *viol,
                             int *rank);
 
+/* the values under which alpha-domination (Ikeda, Kita and Kobayashi 2001, "Failure of
+ * Pareto-based MOEAs: does non-dominated really mean near to optimal?", CEC) is Pareto
+ * dominance: each objective normalised by the range of the feasible designs among the n, then
+ * h_j = n_j + alpha * (the sum of the other normalised objectives). Under h, a design a
+ * dominates b also when b is better in one objective but gains there less than alpha times
+ * what it loses in another (in normalised units): such a trade-off counts for nothing. Pareto
+ * dominance implies alpha-dominance, so a set that is non-dominated under h is non-dominated
+ * under f. Infeasible designs (viol > 0) keep their values; alpha = 0 copies f. m >= 1, n * m
+ * values in h. */
+void optim_alpha_values(int n, int m, const double *f, const double *viol, double alpha,
+                        double *h);
+
 /* crowding distance (Deb 2002, section III-B) of the k designs idx[] (one front): the sum
  * over objectives of the normalised gap between a design's neighbours; the extremes get
  * infinity. dist[idx[i]] receives the value. */

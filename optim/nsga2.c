@@ -24,6 +24,44 @@ int optim_dominates(int m, const double *fa, double va, const double *fb, double
   return 0;
 }
 
+void optim_alpha_values(int n, int m, const double *f, const double *viol, double alpha,
+                        double *h) {
+  memcpy(h, f, sizeof(double) * (size_t)n * (size_t)m);
+  if (!(alpha > 0) || m < 2) return;
+  double lo[16], span[16], sum;
+  if (m > 16) return; /* the search applies it to two objectives */
+  for (int j = 0; j < m; j++) {
+    lo[j] = INFINITY;
+    span[j] = -INFINITY;
+  }
+  for (int i = 0; i < n; i++) {
+    if (viol[i] > 0) continue;
+    for (int j = 0; j < m; j++) {
+      double v = f[(size_t)i * (size_t)m + (size_t)j];
+      if (!isfinite(v)) continue;
+      if (v < lo[j]) lo[j] = v;
+      if (v > span[j]) span[j] = v;
+    }
+  }
+  for (int j = 0; j < m; j++) {
+    span[j] -= lo[j];
+    if (!(span[j] > 0) || !isfinite(span[j])) span[j] = 1; /* one value, or no feasible design */
+    if (!isfinite(lo[j])) lo[j] = 0;
+  }
+  for (int i = 0; i < n; i++) {
+    if (viol[i] > 0) continue;
+    const double *fi = f + (size_t)i * (size_t)m;
+    double nv[16];
+    sum = 0;
+    for (int j = 0; j < m; j++) {
+      nv[j] = (fi[j] - lo[j]) / span[j];
+      sum += nv[j];
+    }
+    if (!isfinite(sum)) continue; /* a feasible design always has finite values */
+    for (int j = 0; j < m; j++) h[(size_t)i * (size_t)m + (size_t)j] = nv[j] + alpha * (sum - nv[j]);
+  }
+}
+
 int optim_sort_work_init(OptimSortWork *w, int cap) {
   memset(w, 0, sizeof *w);
   w->cap = cap;

@@ -114,6 +114,8 @@ typedef struct OptimAlgorithm {
   double eta_m;          /* mutation distribution index (20) */
   double time_limit_s;   /* wall-time limit of one evaluation in a worker, 0 = none */
   OptimTruncation truncation; /* two objectives: hypervolume (default) or crowding */
+  double alpha;          /* two objectives: the survival ranks by alpha-domination (0.05; 0 =
+                          * Pareto dominance), see optim_alpha_values */
   int has_reference;     /* 1: the benchmark's reference point, 2: the file's reference_point */
   double *reference;     /* nobj values in the objectives' units, for the hypervolume */
 } OptimAlgorithm;

@@ -23,7 +23,8 @@ static const char *const k_case_keys[] = {"name", "scenario", "variant", "durati
                                           "goal_m", "soil", "model", "set", NULL};
 static const char *const k_alg_keys[] = {"method", "population", "evaluations", "seed",
                                          "crossover_prob", "eta_c", "mutation_prob", "eta_m",
-                                         "time_limit_s", "reference_point", "truncation", NULL};
+                                         "time_limit_s", "reference_point", "truncation",
+                                         "alpha_domination", NULL};
 
 /* a name usable as a CSV column and a parameter: a letter or '_', then letters, digits, '_' */
 static int valid_name(const char *s) {
@@ -513,6 +514,7 @@ static int parse_algorithm(SimJsonCtx *c, const cJSON *alg, OptimProblem *p) {
   a->eta_c = 20;
   a->mutation_prob = 1.0 / p->nvar;
   a->eta_m = 20;
+  a->alpha = 0.05;
   if (alg) {
     const char *path = "$.algorithm";
     if (sim_json_check_keys(c, alg, path, k_alg_keys) ||
@@ -526,8 +528,12 @@ static int parse_algorithm(SimJsonCtx *c, const cJSON *alg, OptimProblem *p) {
         sim_json_value(c, NULL, alg, "eta_c", path, 0, 20, SIM_NONNEG, NULL, &a->eta_c) ||
         sim_json_value(c, NULL, alg, "mutation_prob", path, 0, 1.0 / p->nvar, SIM_UNIT, NULL, &a->mutation_prob) ||
         sim_json_value(c, NULL, alg, "eta_m", path, 0, 20, SIM_NONNEG, NULL, &a->eta_m) ||
-        sim_json_value(c, NULL, alg, "time_limit_s", path, 0, 0, SIM_POSITIVE, "s", &a->time_limit_s))
+        sim_json_value(c, NULL, alg, "time_limit_s", path, 0, 0, SIM_POSITIVE, "s", &a->time_limit_s) ||
+        sim_json_value(c, NULL, alg, "alpha_domination", path, 0, 0.05, SIM_UNIT, NULL, &a->alpha))
       return -1;
+    if (!(a->alpha < 1))
+      return sim_json_fail(c, "$.algorithm.alpha_domination", "value %g: expected a number in "
+                           "[0, 1) (0: Pareto dominance)", a->alpha);
     if ((long)pop % 2)
       return sim_json_fail(c, "$.algorithm.population", "value %.0f: expected an even number "
                            "(children come in pairs)", pop);

@@ -38,7 +38,10 @@ typedef struct Search {
   OptimRng rng;
   Pop pop, kids, all; /* all = pop followed by kids (2 npop) */
   int *rank;  /* 2 npop: ranks in parents + children */
-  int *prank; /* npop: ranks of the population (the same as in the union it survived from) */
+  int *prank; /* npop: ranks of the population by its own sort (selection_sort_values) */
+  char *pareto; /* npop: 1 for the designs of the population's Pareto front */
+  double *hs;   /* 2 npop * msel: the values the sorts compare (selection_sort_values) */
+  double alpha; /* alpha-domination in the sorts, 0 for Pareto dominance */
   double *crowd;
   int *order, *chosen;
   OptimSortWork sw;
@@ -506,9 +509,27 @@ static void crowd_pop(Search *s, Pop *q) {
   }
 }
 
-/* ranks of the population by its own sort (the initial one, a resumed one) */
+/* the values the selection's sorts compare for the n designs of q: alpha-domination with two
+ * objectives (optim_alpha_values; the normalisation is q's own), the selection values as they
+ * are otherwise */
+static const double *sort_values(Search *s, const Pop *q) {
+  if (!(s->alpha > 0)) return q->fs;
+  optim_alpha_values(q->n, s->msel, q->fs, q->viol, s->alpha, s->hs);
+  return s->hs;
+}
+
+/* ranks of the population by its own sort, and its Pareto front. After each survival, on the
+ * initial population and on a resumed one alike, so a resumed search ranks as the
+ * uninterrupted one does */
 static void rank_pop(Search *s) {
-  optim_nondominated_sort(&s->sw, s->pop.n, s->msel, s->pop.fs, s->pop.viol, s->prank);
+  int *pr = s->rank; /* free between survivals */
+  optim_nondominated_sort(&s->sw, s->pop.n, s->msel, s->pop.fs, s->pop.viol, pr);
+  for (int i = 0; i < s->pop.n; i++) s->pareto[i] = pr[i] == 0;
+  if (s->alpha > 0)
+    optim_nondominated_sort(&s->sw, s->pop.n, s->msel, sort_values(s, &s->pop), s->pop.viol,
+                            s->prank);
+  else
+    memcpy(s->prank, pr, sizeof(int) * (size_t)s->pop.n);
 }
 
 /* binary tournament (Deb 2002, section III-C, as in Deb's NSGA-II code): constrained
@@ -590,7 +611,7 @@ static int survive(Search *s) {
     pop_copy(s, &s->pop, i, all, i);
     pop_copy(s, &s->kids, i, all, s->npop + i);
   }
-  int nf = optim_nondominated_sort(&s->sw, n2, s->msel, all->fs, all->viol, s->rank);
+  int nf = optim_nondominated_sort(&s->sw, n2, s->msel, sort_values(s, all), all->viol, s->rank);
   int kept = 0, r = 0;
   /* whole fronts while they fit */
   for (; r < nf; r++) {
@@ -634,12 +655,8 @@ static int survive(Search *s) {
       if (rc) return -1;
     }
   }
-  /* every front before the last is kept whole, so each survivor's rank among the survivors
-   * is its rank in the union */
-  for (int t = 0; t < s->npop; t++) {
-    pop_copy(s, all, s->chosen[t], &s->pop, t);
-    s->prank[t] = s->rank[s->chosen[t]];
-  }
+  for (int t = 0; t < s->npop; t++) pop_copy(s, all, s->chosen[t], &s->pop, t);
+  rank_pop(s);
   return 0;
 }
 
@@ -689,7 +706,7 @@ static double pop_hypervolume(Search *s, int *front_size, double *feasible) {
   int k = 0, nfeas = 0;
   *front_size = 0;
   for (int i = 0; i < q->n; i++) {
-    if (s->prank[i] == 0) (*front_size)++;
+    if (s->pareto[i]) (*front_size)++;
     if (q->viol[i] > 0) continue;
     nfeas++;
     if (!pts) continue;
@@ -749,6 +766,7 @@ static uint64_t problem_signature(const OptimProblem *p) {
   h = fnv(h, &a->mutation_prob, sizeof(double));
   h = fnv(h, &a->eta_m, sizeof(double));
   h = fnv(h, &a->truncation, sizeof a->truncation);
+  h = fnv(h, &a->alpha, sizeof(double));
   /* a seeded search: the seeded designs (a search without seeding keeps its signature) */
   if (p->nseed > 0) h = fnv(h, p->seed_x, sizeof(double) * (size_t)p->nseed * (size_t)p->nvar);
   return h;
@@ -1050,7 +1068,7 @@ static int write_pareto(Search *s, int *front_size) {
   if (!rows) return -1;
   int k = 0;
   for (int i = 0; i < q->n; i++)
-    if (s->prank[i] == 0) rows[k++] = (ParetoRow){s, i};
+    if (s->pareto[i]) rows[k++] = (ParetoRow){s, i};
   qsort(rows, (size_t)k, sizeof *rows, pareto_cmp);
   FILE *f = fopen(out_path(s, "pareto.csv"), "w");
   if (!f) {
@@ -1101,6 +1119,8 @@ static void search_free(Search *s) {
   free(s->hi);
   free(s->rank);
   free(s->prank);
+  free(s->pareto);
+  free(s->hs);
   free(s->crowd);
   free(s->order);
   free(s->chosen);
@@ -1129,6 +1149,8 @@ static int search_alloc(Search *s) {
   s->hi = malloc(sizeof(double) * (size_t)s->nvar);
   s->rank = malloc(sizeof(int) * (size_t)n2);
   s->prank = malloc(sizeof(int) * (size_t)n);
+  s->pareto = malloc((size_t)n);
+  s->hs = malloc(sizeof(double) * (size_t)n2 * (size_t)s->msel);
   s->crowd = malloc(sizeof(double) * (size_t)n2);
   s->order = malloc(sizeof(int) * (size_t)n2);
   s->chosen = malloc(sizeof(int) * (size_t)n2);
@@ -1142,7 +1164,7 @@ static int search_alloc(Search *s) {
   s->rowcap = 48 * (size_t)(s->nvar + s->nobj + s->ncon + 4) + (size_t)s->nvar * OPTIM_NAME_MAX +
               2 * (OPTIM_DETAIL_MAX + OPTIM_OUTCOME_MAX + 240) + 64;
   s->rowbuf = malloc(s->rowcap);
-  if (!s->lo || !s->hi || !s->rank || !s->prank || !s->crowd || !s->order || !s->chosen || !s->ref ||
+  if (!s->lo || !s->hi || !s->rank || !s->prank || !s->pareto || !s->hs || !s->crowd || !s->order || !s->chosen || !s->ref ||
       !s->ref_fs || !s->entry_of || !s->rowbuf || !s->todo || !s->todo_x || !s->todo_out)
     return -1;
   double *fg = malloc(sizeof(double) * (size_t)n * (size_t)(s->nobj + s->ncon));
@@ -1270,6 +1292,8 @@ int optim_run(const OptimProblem *p, const OptimEvaluator *ev, const OptimRunOpt
   s.ncon = p->ncon;
   s.msel = p->alg.method == OPTIM_MINMAX ? 1 : p->nobj;
   s.npop = p->alg.population;
+  /* with two objectives; NSGA-III normalises by its own extreme points */
+  s.alpha = (s.msel == 2) ? p->alg.alpha : 0;
   s.ref_source = "initial population";
   s.t0 = now_s();
   s.cpu0 = cpu_now_s();

@@ -1,5 +1,6 @@
 /* test_optim_search.c - whole searches through the library:
  *   zdt1      ZDT1 at a small budget clears a hypervolume threshold
+ *   zdt2      ZDT2 keeps its front's spread on a seed where Pareto ranking loses it
  *   tnk       the constrained benchmark's front is feasible and lies on the constraint
  *   dtlz2     three objectives: the front reaches the unit sphere
  *   minmax    the min-max compromise of TNK sits at the front's corner f1 = f2
@@ -117,6 +118,36 @@ static void test_zdt1(void) {
   fprintf(stderr, "zdt1: hypervolume %.4f after %ld evaluations\n", s.hypervolume, s.evaluations);
   ENSURE(s.hypervolume > 0.4);
   ENSURE(s.evaluations == 5000 && s.generations == 50);
+  optim_problem_free(p);
+}
+
+/* ZDT2 at the benchmark's settings (population 100, 10,000 evaluations) on seed 13. While g is
+ * large its front is nearly flat in f2, so designs with x1 near 0 are beaten by hardly anything
+ * and Pareto ranking lets them take the population: on this seed it ends with x1 < 0.49 and
+ * HV/HV* 0.447 ("alpha_domination": 0). Ranked by alpha-domination it keeps the whole front:
+ * 0.939 here, 0.908-0.955 over seeds 1-31. The threshold 0.85 (HV* = 0.543333) leaves room for
+ * any seed and fails a search whose front stops short of f1 = 1 (all of f1 > 0.7 lost costs
+ * more than 0.15). */
+static void test_zdt2(void) {
+  OptimProblem *p = problem("{\"benchmark\": \"zdt2\", \"algorithm\": {\"population\": 100, "
+                            "\"evaluations\": 10000, \"seed\": 13}}");
+  OptimEvaluator ev;
+  ENSURE(optim_benchmark_evaluator(p, &ev) == 0);
+  OptimRunSummary s;
+  ENSURE(run(p, &ev, dir("zdt2"), 0, 0, &s) == 0);
+  double r = s.hypervolume / 0.543333;
+  fprintf(stderr, "zdt2: HV/HV* %.4f after %ld evaluations\n", r, s.evaluations);
+  ENSURE(r > 0.85);
+  /* the front reaches both ends */
+  double rows[100 * 32];
+  int n = read_rows(dir("zdt2/pareto.csv"), 32, rows, 100);
+  double lo = 1, hi = 0;
+  for (int i = 0; i < n; i++) {
+    lo = fmin(lo, rows[(size_t)i * 32 + 30]);
+    hi = fmax(hi, rows[(size_t)i * 32 + 30]);
+  }
+  fprintf(stderr, "zdt2: %d designs, f1 from %.3f to %.3f\n", n, lo, hi);
+  ENSURE(n >= 50 && lo < 0.02 && hi > 0.95);
   optim_problem_free(p);
 }
 
@@ -431,13 +462,14 @@ static void test_stop(void) {
 
 int main(int argc, char **argv) {
   if (argc < 3) {
-    fprintf(stderr, "usage: test_optim_search OUTDIR zdt1|tnk|dtlz2|minmax|faults|resume|resume0|stop\n");
+    fprintf(stderr, "usage: test_optim_search OUTDIR zdt1|zdt2|tnk|dtlz2|minmax|faults|resume|resume0|stop\n");
     return 2;
   }
   snprintf(g_base, sizeof g_base, "%s", argv[1]);
   mkdir(g_base, 0777);
   const char *t = argv[2];
   if (strcmp(t, "zdt1") == 0) test_zdt1();
+  else if (strcmp(t, "zdt2") == 0) test_zdt2();
   else if (strcmp(t, "tnk") == 0) test_tnk();
   else if (strcmp(t, "dtlz2") == 0) test_dtlz2();
   else if (strcmp(t, "minmax") == 0) test_minmax();

@@ -228,8 +228,38 @@ static void test_format(void) {
   ENSURE(bad == 0);
 }
 
+/* alpha-domination with alpha 0.25: (0, 1) and (1, 0) span both ranges, so the values are
+ * normalised by 1. Against (0.5, 0.5), the Pareto-incomparable (0.4, 0.55) gains 0.1 in f1 for
+ * a loss of 0.05 in f2, more than 0.25 x 0.1: still incomparable; (0.45, 0.501) gains 0.05 for
+ * a loss of 0.001, less than 0.25 x 0.05: it dominates */
+static void test_alpha(void) {
+  double f[] = {0, 1, 1, 0, 0.5, 0.5, 0.4, 0.55, 0.45, 0.501, 0.2, 9};
+  double v[] = {0, 0, 0, 0, 0, 1}; /* the last one infeasible: outside the normalisation */
+  double h[12];
+  optim_alpha_values(6, 2, f, v, 0.25, h);
+  /* h = n + 0.25 x the other */
+  ENSURE_NEAR(h[0], 0.25, 1e-12);
+  ENSURE_NEAR(h[1], 1.0, 1e-12);
+  ENSURE_NEAR(h[4], 0.625, 1e-12);
+  ENSURE(h[10] == 0.2 && h[11] == 9); /* infeasible: as it was */
+  ENSURE(optim_dominates(2, f + 4, 0, f + 6, 0) == 0);
+  ENSURE(optim_dominates(2, h + 4, 0, h + 6, 0) == 0);
+  ENSURE(optim_dominates(2, f + 8, 0, f + 4, 0) == 0);  /* Pareto: incomparable */
+  ENSURE(optim_dominates(2, h + 8, 0, h + 4, 0) == 1);  /* alpha: the poor trade-off loses */
+  /* a Pareto-dominated design stays dominated */
+  double g[] = {0, 0, 1, 1, 0.5, 0.6};
+  double hg[6], vg[3] = {0, 0, 0};
+  optim_alpha_values(3, 2, g, vg, 0.25, hg);
+  ENSURE(optim_dominates(2, hg, 0, hg + 4, 0) == 1);
+  ENSURE(optim_dominates(2, hg + 4, 0, hg + 2, 0) == 1);
+  /* alpha 0: the values as they are */
+  optim_alpha_values(6, 2, f, v, 0, h);
+  ENSURE(memcmp(h, f, sizeof h) == 0);
+}
+
 int main(void) {
   test_format();
+  test_alpha();
   test_hypervolume();
   test_domination();
   test_sort();
