@@ -45,15 +45,23 @@ typedef struct OptimSortWork {
   int *order;     /* cap */
   int *front;     /* cap */
   double *dist;   /* cap */
+  double *key;    /* 5 * cap: the two-objective sort's records and fronts */
 } OptimSortWork;
 
 int optim_sort_work_init(OptimSortWork *w, int cap);
 void optim_sort_work_free(OptimSortWork *w);
 
 /* fast non-dominated sort under constrained domination (Deb 2002, section III-A): rank[i] =
- * 0 for the first front, 1 for the next... Returns the number of fronts. */
+ * 0 for the first front, 1 for the next... Returns the number of fronts. With two objectives
+ * (and no NaN) it sorts by f1 and places each design, in that order, in the first front none
+ * of whose members dominates it, found by bisection on the fronts' smallest f2: O(n log n)
+ * rather than O(n^2), the same ranks (Jensen 2003, "Reducing the run-time complexity of
+ * multiobjective EAs: the NSGA-II and other algorithms", IEEE TEC 7(5)). */
 int optim_nondominated_sort(OptimSortWork *w, int n, int m, const double *f, const double *viol,
                             int *rank);
+/* the same by comparing every pair (the general case), for tests */
+int optim_nondominated_sort_pairs(OptimSortWork *w, int n, int m, const double *f,
+                                  const double *viol, int *rank);
 
 /* the values under which alpha-domination (Ikeda, Kita and Kobayashi 2001, "Failure of
  * Pareto-based MOEAs: does non-dominated really mean near to optimal?", CEC) is Pareto

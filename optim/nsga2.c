@@ -71,7 +71,8 @@ int optim_sort_work_init(OptimSortWork *w, int cap) {
   w->order = malloc(sizeof(int) * (size_t)cap);
   w->front = malloc(sizeof(int) * (size_t)cap);
   w->dist = malloc(sizeof(double) * (size_t)cap);
-  if (!w->count || !w->dominated || !w->ndom || !w->order || !w->front || !w->dist) {
+  w->key = malloc(sizeof(double) * 5 * (size_t)cap);
+  if (!w->count || !w->dominated || !w->ndom || !w->order || !w->front || !w->dist || !w->key) {
     optim_sort_work_free(w);
     return -1;
   }
@@ -85,11 +86,83 @@ void optim_sort_work_free(OptimSortWork *w) {
   free(w->order);
   free(w->front);
   free(w->dist);
+  free(w->key);
   memset(w, 0, sizeof *w);
+}
+
+/* records of the two-objective sort: (f1, f2, index) or (violation, -, index) */
+static int key3_cmp(const void *x, const void *y) {
+  const double *a = x, *b = y;
+  if (a[0] != b[0]) return a[0] < b[0] ? -1 : 1;
+  if (a[1] != b[1]) return a[1] < b[1] ? -1 : 1;
+  return (a[2] > b[2]) - (a[2] < b[2]);
+}
+
+/* two objectives: feasible designs by f1 (then f2); design p joins the first front K none of
+ * whose members dominates it. A front's members sorted by f1 have falling f2, so front k
+ * dominates p exactly when its smallest f2 so far, lo[k], is below p's f2, or equal to it
+ * with a smaller f1 (equal designs dominate neither way). If front k dominates p, so does
+ * front k - 1 (one of its members dominates the dominator), hence the bisection. Infeasible
+ * designs follow, one front per violation value, smaller first. -1 when a value is NaN. */
+static int sort_two(OptimSortWork *w, int n, const double *f, const double *viol, int *rank) {
+  double *rec = w->key, *lo = w->key + 3 * (size_t)w->cap, *lo1 = lo + w->cap;
+  int nfeas = 0;
+  for (int i = 0; i < n; i++) {
+    if (isnan(viol[i])) return -1;
+    if (viol[i] > 0) continue;
+    if (isnan(f[2 * (size_t)i]) || isnan(f[2 * (size_t)i + 1])) return -1;
+    double *r = rec + 3 * (size_t)nfeas++;
+    r[0] = f[2 * (size_t)i];
+    r[1] = f[2 * (size_t)i + 1];
+    r[2] = i;
+  }
+  qsort(rec, (size_t)nfeas, 3 * sizeof(double), key3_cmp);
+  int nf = 0;
+  for (int t = 0; t < nfeas; t++) {
+    const double *r = rec + 3 * (size_t)t;
+    int a = 0, b = nf; /* the first front that does not dominate r: in [a, b] */
+    while (a < b) {
+      int k = (a + b) / 2;
+      if (lo[k] < r[1] || (lo[k] == r[1] && lo1[k] < r[0])) a = k + 1;
+      else b = k;
+    }
+    if (a == nf) {
+      lo[nf] = r[1];
+      lo1[nf] = r[0];
+      nf++;
+    } else if (r[1] < lo[a]) {
+      lo[a] = r[1];
+      lo1[a] = r[0];
+    }
+    rank[(int)r[2]] = a;
+  }
+  int ninf = 0;
+  for (int i = 0; i < n; i++) {
+    if (!(viol[i] > 0)) continue;
+    double *r = rec + 3 * (size_t)ninf++;
+    r[0] = viol[i];
+    r[1] = 0;
+    r[2] = i;
+  }
+  qsort(rec, (size_t)ninf, 3 * sizeof(double), key3_cmp);
+  for (int t = 0; t < ninf; t++) {
+    if (t == 0 || rec[3 * (size_t)t] != rec[3 * (size_t)(t - 1)]) nf++;
+    rank[(int)rec[3 * (size_t)t + 2]] = nf - 1;
+  }
+  return nf;
 }
 
 int optim_nondominated_sort(OptimSortWork *w, int n, int m, const double *f, const double *viol,
                             int *rank) {
+  if (m == 2) {
+    int nf = sort_two(w, n, f, viol, rank);
+    if (nf >= 0) return nf;
+  }
+  return optim_nondominated_sort_pairs(w, n, m, f, viol, rank);
+}
+
+int optim_nondominated_sort_pairs(OptimSortWork *w, int n, int m, const double *f,
+                                  const double *viol, int *rank) {
   /* every pair once: who dominates whom (Deb 2002, Fig. of the fast non-dominated sort) */
   size_t cap = (size_t)w->cap;
   for (int i = 0; i < n; i++) {

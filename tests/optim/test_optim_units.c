@@ -87,6 +87,37 @@ static void test_sort(void) {
   ENSURE(isinf(d[0]) && isinf(d[3]));
   ENSURE_NEAR(d[1], 1.25, 1e-12);
   ENSURE_NEAR(d[2], 1.25, 1e-12);
+  /* the same ranks by the pairwise sort (the two-objective path is the default one) */
+  ENSURE(optim_nondominated_sort_pairs(&w, 9, 2, f, v, rank) == 5);
+  for (int i = 0; i < 9; i++) ENSURE(rank[i] == want[i]);
+  optim_sort_work_free(&w);
+}
+
+/* the two-objective sort against the pairwise one on random sets: values on a coarse grid, so
+ * equal f1, equal f2 and equal designs are common; a third infeasible, their violations from a
+ * few values (and infinity, a failed evaluation), so fronts of equal violation occur; sizes 1
+ * to 200. Any difference in a rank fails */
+static void test_sort_two(void) {
+  OptimSortWork w;
+  ENSURE(optim_sort_work_init(&w, 200) == 0);
+  OptimRng rng;
+  optim_rng_seed(&rng, 11);
+  double f[400], v[200];
+  int ra[200], rb[200], bad = 0;
+  for (int trial = 0; trial < 2000; trial++) {
+    int n = 1 + optim_rng_below(&rng, 200), grid = 2 + optim_rng_below(&rng, 30);
+    for (int i = 0; i < n; i++) {
+      f[2 * i] = optim_rng_below(&rng, grid) * 0.5;
+      f[2 * i + 1] = optim_rng_below(&rng, grid) * 0.5 - 3;
+      int c = optim_rng_below(&rng, 9);
+      v[i] = c < 6 ? (c == 5 ? -0.0 : 0.0) : c == 6 ? 0.25 : c == 7 ? 1.5 : INFINITY;
+    }
+    int na = optim_nondominated_sort(&w, n, 2, f, v, ra);
+    int nb = optim_nondominated_sort_pairs(&w, n, 2, f, v, rb);
+    if (na != nb || memcmp(ra, rb, sizeof(int) * (size_t)n) != 0) bad++;
+  }
+  if (bad) fprintf(stderr, "two-objective sort: %d of 2000 sets differ from the pairwise sort\n", bad);
+  ENSURE(bad == 0);
   optim_sort_work_free(&w);
 }
 
@@ -263,6 +294,7 @@ int main(void) {
   test_hypervolume();
   test_domination();
   test_sort();
+  test_sort_two();
   test_operators();
   test_rng();
   test_das_dennis();
