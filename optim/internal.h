@@ -112,6 +112,15 @@ void optim_sbx(OptimRng *rng, int n, const double *lo, const double *hi, double 
 void optim_mutate(OptimRng *rng, int n, const double *lo, const double *hi, double prob,
                   double eta, double *x);
 
+/* the variation of choice variables, categorical rather than ordinal: of variables i with
+ * nvalues[i] > 0 (the others are left as they are), children c1, c2 of parents p1, p2 get, with
+ * probability `cross` for the pair, each variable swapped between them with probability 1/2
+ * (uniform crossover), else the parents' values; then each child's value, with probability
+ * `mutate`, is replaced by one of the other nvalues[i] - 1 values, uniformly. Values are the
+ * indices 0..nvalues[i] - 1; no value between two parents' is ever made up. */
+void optim_vary_choices(OptimRng *rng, int n, const int *nvalues, double cross, double mutate,
+                        const double *p1, const double *p2, double *c1, double *c2);
+
 /* ---- evaluation ------------------------------------------------------------------------- */
 
 typedef enum OptimStatus {

@@ -306,6 +306,23 @@ void optim_mutate(OptimRng *rng, int n, const double *lo, const double *hi, doub
   }
 }
 
+void optim_vary_choices(OptimRng *rng, int n, const int *nvalues, double cross, double mutate,
+                        const double *p1, const double *p2, double *c1, double *c2) {
+  int crossed = optim_rng_uniform(rng) < cross;
+  for (int i = 0; i < n; i++) {
+    if (nvalues[i] <= 0) continue;
+    int swap = crossed && optim_rng_uniform(rng) < 0.5;
+    c1[i] = swap ? p2[i] : p1[i];
+    c2[i] = swap ? p1[i] : p2[i];
+    double *c[2] = {c1, c2};
+    for (int t = 0; t < 2; t++) {
+      if (nvalues[i] < 2 || optim_rng_uniform(rng) >= mutate) continue;
+      int k = optim_rng_below(rng, nvalues[i] - 1);
+      c[t][i] = k >= (int)c[t][i] ? k + 1 : k; /* skips the value it had */
+    }
+  }
+}
+
 /* sort key of the HV truncation: by f1, then f2, then index */
 typedef struct HvKey {
   double a, b;

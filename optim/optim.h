@@ -50,6 +50,7 @@ typedef struct OptimVariable {
   double min, max; /* bounds; for a choice 0 and nvalues - 1 */
   int nvalues;     /* choice: the values as their text (a number or a name) */
   char (*values)[OPTIM_NAME_MAX];
+  const char *values_key; /* choice: the member that listed them, "choice" or "values" */
 } OptimVariable;
 
 typedef enum OptimSense { OPTIM_MINIMIZE = 0, OPTIM_MAXIMIZE } OptimSense;

@@ -13,8 +13,8 @@
 static const char *const k_top_keys[] = {"name", "description", "benchmark", "rover", "variables",
                                          "objectives", "constraints", "cases", "algorithm",
                                          "map", "seed", NULL};
-static const char *const k_var_keys[] = {"name", "type", "min", "max", "values", "description",
-                                         NULL};
+static const char *const k_var_keys[] = {"name", "type", "min", "max", "values", "choice",
+                                         "description", NULL};
 static const char *const k_obj_keys[] = {"metric", "name", "sense", "aggregate", "q", "good",
                                          "bad", "description", NULL};
 static const char *const k_con_keys[] = {"metric", "name", "op", "value", "aggregate", "outcome",
@@ -125,6 +125,34 @@ static int parse_variables(SimJsonCtx *c, const cJSON *arr, OptimProblem *p) {
         read_word(c, it, "type", path, 0, OPTIM_CONTINUOUS, k_types, &type))
       return -1;
     v->type = (OptimVarType)type;
+    /* "choice": [...] is a choice with these values */
+    const cJSON *values = cJSON_GetObjectItemCaseSensitive(it, "values");
+    const cJSON *choice = cJSON_GetObjectItemCaseSensitive(it, "choice");
+    const char *vkey = "values";
+    if (choice) {
+      char pk[96];
+      if (cJSON_GetObjectItemCaseSensitive(it, "type") && v->type != OPTIM_CHOICE)
+        return sim_json_fail(c, sim_json_path_key(pk, sizeof pk, path, "type"),
+                             "value \"%s\" with \"choice\": expected no type, or \"choice\"",
+                             k_types[v->type]);
+      if (values)
+        return sim_json_fail(c, path, "both \"choice\" and \"values\": expected one of them "
+                             "(\"choice\": [...] stands for \"type\": \"choice\", \"values\": [...])");
+      v->type = OPTIM_CHOICE;
+      values = choice;
+      vkey = "choice";
+    }
+    v->values_key = vkey;
+    /* a soil or a rover family is chosen among names: the evaluator applies them itself */
+    if ((strcmp(v->name, "soil") == 0 || strcmp(v->name, "rover") == 0) && v->type != OPTIM_CHOICE) {
+      char pk[96];
+      return sim_json_fail(c, sim_json_path_key(pk, sizeof pk, path, "name"),
+                           "value \"%s\" on a %s variable: expected a choice of %s, e.g. "
+                           "\"choice\": [%s]", v->name, k_types[v->type],
+                           v->name[0] == 's' ? "soils" : "rover families",
+                           v->name[0] == 's' ? "\"lete_sand\", \"mars_simulant\""
+                                             : "\"exomars\", \"rocker_bogie\"");
+    }
     for (int k = 0; k < i; k++)
       if (strcmp(p->vars[k].name, v->name) == 0) {
         char pk[96];
@@ -132,13 +160,12 @@ static int parse_variables(SimJsonCtx *c, const cJSON *arr, OptimProblem *p) {
                              "value \"%s\": expected a name no other variable has ($.variables[%d])",
                              v->name, k);
       }
-    const cJSON *values = cJSON_GetObjectItemCaseSensitive(it, "values");
     if (v->type == OPTIM_CHOICE) {
       char pv[96];
-      sim_json_path_key(pv, sizeof pv, path, "values");
+      sim_json_path_key(pv, sizeof pv, path, vkey);
       if (cJSON_GetObjectItemCaseSensitive(it, "min") || cJSON_GetObjectItemCaseSensitive(it, "max"))
-        return sim_json_fail(c, path, "a choice with min or max: expected only \"values\" (the "
-                             "choice ranges over its values)");
+        return sim_json_fail(c, path, "a choice with min or max: expected only \"%s\" (the "
+                             "choice ranges over its values)", vkey);
       if (!values) return sim_json_fail(c, pv, "missing required field: expected an array of the "
                                         "choice's values (names or numbers)");
       if (sim_json_expect_array(c, values, pv)) return -1;
@@ -661,12 +688,23 @@ static OptimProblem *parse_root(SimJsonCtx *c, cJSON *root, const char *file) {
     if (objs && benchmark_objectives(c, objs, p)) goto fail;
   } else {
     const cJSON *rover = cJSON_GetObjectItemCaseSensitive(root, "rover");
-    if (!rover) {
+    /* a variable may choose the rover: then the member is optional, its first value the
+     * baseline */
+    int rover_chosen = 0;
+    const cJSON *vars = cJSON_GetObjectItemCaseSensitive(root, "variables");
+    for (const cJSON *it = cJSON_IsArray(vars) ? vars->child : NULL; it; it = it->next) {
+      const cJSON *nm = cJSON_GetObjectItemCaseSensitive(it, "name");
+      if (cJSON_IsString(nm) && strcmp(nm->valuestring, "rover") == 0) rover_chosen = 1;
+    }
+    if (!rover && !rover_chosen) {
       sim_json_fail(c, "$.rover", "missing required field: expected a rover (a name in "
-                    "assets/rovers or a path), or a \"benchmark\"");
+                    "assets/rovers or a path), a variable \"rover\" that chooses it, or a "
+                    "\"benchmark\"");
       goto fail;
     }
-    if (cJSON_IsString(rover)) {
+    if (!rover) {
+      /* set from the variable below */
+    } else if (cJSON_IsString(rover)) {
       if (sim_json_string(c, root, "rover", "$", 1, NULL, p->rover, sizeof p->rover)) goto fail;
     } else if (!cJSON_IsObject(rover)) {
       char d[96];
@@ -674,7 +712,7 @@ static OptimProblem *parse_root(SimJsonCtx *c, cJSON *root, const char *file) {
       sim_json_fail(c, "$.rover", "value %s: expected a rover name, a path or an object", d);
       goto fail;
     }
-    p->rover_json = cJSON_Duplicate(rover, 1);
+    if (rover) p->rover_json = cJSON_Duplicate(rover, 1);
     static const char *const required[] = {"variables", "objectives", "cases", NULL};
     for (int k = 0; required[k]; k++)
       if (!cJSON_GetObjectItemCaseSensitive(root, required[k])) {
@@ -690,6 +728,28 @@ static OptimProblem *parse_root(SimJsonCtx *c, cJSON *root, const char *file) {
       goto fail;
     const cJSON *cons = cJSON_GetObjectItemCaseSensitive(root, "constraints");
     if (cons && parse_constraints(c, cons, p)) goto fail;
+    for (int i = 0; i < p->nvar; i++) {
+      const OptimVariable *v = &p->vars[i];
+      if (strcmp(v->name, "rover") != 0) continue;
+      if (!rover) {
+        snprintf(p->rover, sizeof p->rover, "%s", v->values[0]);
+        break;
+      }
+      /* the rover member names the baseline: one of the choice's values */
+      int k = 0;
+      while (k < v->nvalues && strcmp(v->values[k], p->rover) != 0) k++;
+      if (k == v->nvalues) {
+        char list[1024];
+        size_t n = 0;
+        list[0] = 0;
+        for (int j = 0; j < v->nvalues && n < sizeof list; j++)
+          n += (size_t)snprintf(list + n, sizeof list - n, "%s\"%s\"", j ? ", " : "", v->values[j]);
+        sim_json_fail(c, "$.rover", "value %s%s%s while $.variables[%d] chooses the rover: "
+                      "expected one of its values (%s), or no rover member", p->rover[0] ? "\"" : "",
+                      p->rover[0] ? p->rover : "an object", p->rover[0] ? "\"" : "", i, list);
+        goto fail;
+      }
+    }
   }
   const cJSON *map = cJSON_GetObjectItemCaseSensitive(root, "map");
   if (map && p->nvar < 2) {

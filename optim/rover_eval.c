@@ -2,6 +2,10 @@
  * design's variable values as parameter overrides, run in every case of the problem (telemetry
  * off, metrics only); objectives and constraints aggregate the cases' metrics.
  *
+ * Two choice variables are not rover parameters: "soil" sets the base soil of every case (as
+ * roverlab sim --soil does), "rover" the rover family (a name in assets/rovers or a path). Each
+ * family is compiled into a template once, and a worker loads each case once per soil.
+ *
  * A worker loads the cases' scenarios and soils once (worker_init) and keeps them for its
  * life; the rover file's text is read once, by the master, and every design is built from it.
  * A case that ends other than "completed" makes the design infeasible: through the outcome
@@ -66,17 +70,27 @@ typedef struct EvalCase {
   SimOverride ovr[SIM_CASE_MAX_OVERRIDES];
   int novr;
   char labels[6][1700]; /* rover, soil, duration, speed, dt, set: where values came from */
-  SimCase loaded;      /* in a worker: scenario, soils and the rover's overrides */
-  int is_loaded;
+  SimCase *loaded;     /* in a worker, per soil of the soil variable (one without it): scenario,
+                          soils and the rover's overrides */
+  int *is_loaded;
 } EvalCase;
+
+/* a rover family of the problem: the problem's rover, or each value of the rover variable */
+typedef struct RoverFamily {
+  char path[1024];
+  char *text;
+  size_t len;
+  SimRoverTemplate *tpl; /* the rover file compiled once: each design is a build */
+} RoverFamily;
 
 typedef struct RoverEval {
   const OptimProblem *p;
   char assets[1024], plugins[1024];
-  char rover_path[1024];
-  char *rover_text;
-  size_t rover_len;
-  SimRoverTemplate *tpl;         /* the rover file compiled once: each design is a build */
+  int soil_var, rover_var;  /* the variables that choose them, -1 when none */
+  int nsoil, nfam;          /* the soils a case is loaded with (1: its own), the families */
+  char (*soils)[1024];      /* nsoil soil names or paths (relative to the problem file) */
+  char (*soil_labels)[160]; /* where each came from, for messages */
+  RoverFamily *fam;
   int ncase;
   EvalCase *cases;
   int *obj_metric, *con_metric; /* metric index per objective / constraint (-1: outcome) */
@@ -98,13 +112,17 @@ static void relative_to(const char *file, const char *name, char *out, size_t si
     snprintf(out, size, "%s", name);
 }
 
-static SimCaseDef case_def(const RoverEval *r, const EvalCase *c, int no_rover) {
-  SimCaseDef d = {.scenario = c->scenario, .variant = c->variant, .rover = r->rover_path,
-                  .soil = c->has_soil ? c->soil : NULL, .model = c->has_model ? c->model : NULL,
+/* case c with family fam and soil s of the soil variable */
+static SimCaseDef case_def(const RoverEval *r, const EvalCase *c, int no_rover, int fam, int s) {
+  const char *soil = c->has_soil ? c->soil : NULL;
+  if (r->soil_var >= 0) soil = r->soils[s];
+  SimCaseDef d = {.scenario = c->scenario, .variant = c->variant, .rover = r->fam[fam].path,
+                  .soil = soil, .model = c->has_model ? c->model : NULL,
                   .ovr = c->ovr, .novr = c->novr, .duration_s = c->duration_s,
                   .speed_m_s = c->speed_m_s > 0 ? c->speed_m_s : -1, .goal_m = c->goal_m,
                   .assets_dir = r->assets, .plugin_builtin = r->plugins[0] ? r->plugins : NULL,
-                  .no_rover = no_rover, .rover_label = c->labels[0], .soil_label = c->labels[1],
+                  .no_rover = no_rover, .rover_label = c->labels[0],
+                  .soil_label = r->soil_var >= 0 ? r->soil_labels[s] : c->labels[1],
                   .duration_label = c->labels[2], .speed_label = c->labels[3],
                   .dt_label = c->labels[4], .set_label = c->labels[5]};
   return d;
@@ -141,17 +159,35 @@ static int read_text(const char *path, char **text, size_t *len) {
 
 static void rover_eval_free(RoverEval *r) {
   if (!r) return;
-  for (int k = 0; k < r->ncase && r->cases; k++)
-    if (r->cases[k].is_loaded) sim_case_free(&r->cases[k].loaded);
+  for (int k = 0; k < r->ncase && r->cases; k++) {
+    EvalCase *c = &r->cases[k];
+    for (int t = 0; t < r->nsoil && c->is_loaded; t++)
+      if (c->is_loaded[t]) sim_case_free(&c->loaded[t]);
+    free(c->loaded);
+    free(c->is_loaded);
+  }
   free(r->cases);
-  free(r->rover_text);
-  sim_rover_template_free(r->tpl);
+  for (int f = 0; f < r->nfam && r->fam; f++) {
+    free(r->fam[f].text);
+    sim_rover_template_free(r->fam[f].tpl);
+  }
+  free(r->fam);
+  free(r->soils);
+  free(r->soil_labels);
   free(r->obj_metric);
   free(r->con_metric);
   free(r->m);
   free(r->vals);
   free(r->ovr);
   free(r);
+}
+
+/* the value index of choice v at x, within its values */
+static int choice_index(const OptimVariable *v, double x) {
+  int k = (int)x;
+  if (k < 0) k = 0;
+  if (k >= v->nvalues) k = v->nvalues - 1;
+  return k;
 }
 
 /* the design's values as overrides, then the case's own ones for the rover */
@@ -161,12 +197,10 @@ static int design_overrides(const RoverEval *r, const double *x, const SimCase *
   int n = 0;
   for (int i = 0; i < p->nvar; i++) {
     const OptimVariable *v = &p->vars[i];
+    if (i == r->soil_var || i == r->rover_var) continue; /* not rover parameters */
     snprintf(out[n].name, sizeof out[n].name, "%s", v->name);
     if (v->type == OPTIM_CHOICE) {
-      int k = (int)x[i];
-      if (k < 0) k = 0;
-      if (k >= v->nvalues) k = v->nvalues - 1;
-      out[n].value = strtod(v->values[k], NULL);
+      out[n].value = strtod(v->values[choice_index(v, x[i])], NULL);
     } else {
       out[n].value = x[i];
     }
@@ -182,13 +216,15 @@ static int worker_init(void *ctx) {
   char err[4096];
   for (int k = 0; k < r->ncase; k++) {
     EvalCase *c = &r->cases[k];
-    if (c->is_loaded) continue;
-    SimCaseDef d = case_def(r, c, 1);
-    if (sim_case_load(&d, &c->loaded, err, sizeof err)) {
-      fprintf(stderr, "roverlab: case %s: %s\n", c->name, err);
-      return -1;
+    for (int t = 0; t < r->nsoil; t++) {
+      if (c->is_loaded[t]) continue;
+      SimCaseDef d = case_def(r, c, 1, 0, t);
+      if (sim_case_load(&d, &c->loaded[t], err, sizeof err)) {
+        fprintf(stderr, "roverlab: case %s: %s\n", c->name, err);
+        return -1;
+      }
+      c->is_loaded[t] = 1;
     }
-    c->is_loaded = 1;
   }
   return 0;
 }
@@ -250,14 +286,17 @@ static int evaluate(void *ctx, const double *x, double *f, double *g, char *outc
   SimRover *shared = NULL;
   int failed = 0, undecided = 0;
   outcome[0] = 0;
+  int fam = r->rover_var >= 0 ? choice_index(&p->vars[r->rover_var], x[r->rover_var]) : 0;
+  int soil = r->soil_var >= 0 ? choice_index(&p->vars[r->soil_var], x[r->soil_var]) : 0;
+  const SimRoverTemplate *tpl = r->fam[fam].tpl;
   for (int k = 0; k < r->ncase; k++) {
     EvalCase *c = &r->cases[k];
-    SimCase *lc = &c->loaded;
+    SimCase *lc = &c->loaded[soil];
     /* the design's rover: one for every case without rover overrides of its own */
     SimRover *rv = lc->nrover_ovr ? NULL : shared;
     if (!rv) {
       int n = design_overrides(r, x, lc, r->ovr);
-      rv = sim_rover_template_build(r->tpl, r->ovr, n, err, sizeof err);
+      rv = sim_rover_template_build(tpl, r->ovr, n, err, sizeof err);
       if (!rv) {
         snprintf(outcome, outcome_size, "bad_design");
         add_text(detail, detail_size, &dk, "%s%s: rover: %s", dk ? "; " : "", c->name, err);
@@ -267,7 +306,7 @@ static int evaluate(void *ctx, const double *x, double *f, double *g, char *outc
       if (!lc->nrover_ovr) shared = rv;
     }
     SimMetrics *m = &r->m[k];
-    SimCaseDef d = case_def(r, c, 1);
+    SimCaseDef d = case_def(r, c, 1, fam, soil);
     int rc = -1;
     if (sim_case_check_speed(&d, lc->scenario, rv, err, sizeof err) == 0) {
       SimRunOptions opt = {.telemetry = NULL, .soils = lc->soils};
@@ -361,6 +400,10 @@ static int read_case(RoverEval *r, int k, char *err, size_t err_size) {
   if (soil) {
     if (!cJSON_IsString(soil) || !soil->valuestring[0])
       return fail(err, err_size, "%s: $.cases[%d].soil: expected a soil name or path", p->file, k);
+    if (r->soil_var >= 0)
+      return fail(err, err_size, "%s: $.cases[%d].soil: value \"%s\" while $.variables[%d] "
+                  "chooses the soil of every case: expected one or the other", p->file, k,
+                  soil->valuestring, r->soil_var);
     relative_to(p->file, soil->valuestring, c->soil, sizeof c->soil);
     c->has_soil = 1;
   }
@@ -393,13 +436,20 @@ static int read_case(RoverEval *r, int k, char *err, size_t err_size) {
   return 0;
 }
 
-/* each variable a settable parameter of the rover, its bounds within the parameter's */
-static int check_variables(RoverEval *r, const SimRover *base, char *err, size_t err_size) {
+static const char *values_key(const OptimVariable *v) {
+  return v->values_key ? v->values_key : "values";
+}
+
+/* each variable a settable parameter of the family's rover, its bounds within the
+ * parameter's */
+static int check_variables(RoverEval *r, const RoverFamily *fm, const SimRover *base, char *err,
+                           size_t err_size) {
   const OptimProblem *p = r->p;
   char names[4096], lerr[2048];
   sim_rover_param_names(base, names, sizeof names);
   for (int i = 0; i < p->nvar; i++) {
     const OptimVariable *v = &p->vars[i];
+    if (i == r->soil_var || i == r->rover_var) continue;
     int known = 0;
     size_t n = strlen(v->name);
     for (const char *s = names; (s = strstr(s, v->name)) != NULL; s += n)
@@ -407,15 +457,16 @@ static int check_variables(RoverEval *r, const SimRover *base, char *err, size_t
     if (!known)
       return fail(err, err_size, "%s: $.variables[%d].name: value \"%s\": unknown parameter: "
                   "expected a parameter of rover family %s (%s: %s)", p->file, i, v->name,
-                  sim_rover_family(base), r->rover_path, names);
+                  sim_rover_family(base), fm->path, names);
     if (v->type == OPTIM_CHOICE)
       for (int k = 0; k < v->nvalues; k++) {
         char *end;
         strtod(v->values[k], &end);
         if (end == v->values[k] || *end)
-          return fail(err, err_size, "%s: $.variables[%d].values[%d]: value \"%s\": expected a "
-                      "number (the value of rover parameter %s)", p->file, i, k, v->values[k],
-                      v->name);
+          return fail(err, err_size, "%s: $.variables[%d].%s[%d]: value \"%s\": expected a "
+                      "number (the value of rover parameter %s; only the variables \"soil\" "
+                      "and \"rover\" choose among names)", p->file, i, values_key(v), k,
+                      v->values[k], v->name);
       }
     /* both ends build */
     for (int end = 0; end < 2; end++) {
@@ -424,13 +475,13 @@ static int check_variables(RoverEval *r, const SimRover *base, char *err, size_t
       double val = end ? v->max : v->min;
       if (v->type == OPTIM_CHOICE) val = strtod(v->values[end ? v->nvalues - 1 : 0], NULL);
       o.value = val;
-      SimRover *t = sim_rover_load_text(r->rover_path, r->rover_text, r->rover_len, &o, 1, lerr,
-                                        sizeof lerr);
+      SimRover *t = sim_rover_load_text(fm->path, fm->text, fm->len, &o, 1, lerr, sizeof lerr);
       if (!t) {
         const char *why = strstr(lerr, "expected");
-        return fail(err, err_size, "%s: $.variables[%d].%s: value %.9g: %s", p->file, i,
-                    v->type == OPTIM_CHOICE ? "values" : end ? "max" : "min", val,
-                    why ? why : lerr);
+        return fail(err, err_size, "%s: $.variables[%d].%s: value %.9g: %s%s%s", p->file, i,
+                    v->type == OPTIM_CHOICE ? values_key(v) : end ? "max" : "min", val,
+                    why ? why : lerr, r->nfam > 1 ? " for rover " : "",
+                    r->nfam > 1 ? fm->path : "");
       }
       sim_rover_free(t);
     }
@@ -489,52 +540,104 @@ int optim_rover_evaluator(const OptimProblem *p, const char *assets_dir,
     return fail(err, err_size, "%s: $.rover: an object: expected a rover family name or a path "
                 "to a rover file", p->file);
   }
-  char rname[1024];
-  relative_to(p->file, p->rover, rname, sizeof rname);
-  for (int k = 0; k < p->ncase; k++)
+  /* the soil and the rover variables */
+  r->soil_var = r->rover_var = -1;
+  for (int i = 0; i < p->nvar; i++) {
+    if (strcmp(p->vars[i].name, "soil") == 0) r->soil_var = i;
+    if (strcmp(p->vars[i].name, "rover") == 0) r->rover_var = i;
+  }
+  r->nsoil = r->soil_var >= 0 ? p->vars[r->soil_var].nvalues : 1;
+  r->nfam = r->rover_var >= 0 ? p->vars[r->rover_var].nvalues : 1;
+  r->soils = calloc((size_t)r->nsoil, sizeof *r->soils);
+  r->soil_labels = calloc((size_t)r->nsoil, sizeof *r->soil_labels);
+  r->fam = calloc((size_t)r->nfam, sizeof *r->fam);
+  if (!r->soils || !r->soil_labels || !r->fam) {
+    rover_eval_free(r);
+    return fail(err, err_size, "out of memory");
+  }
+  for (int t = 0; t < r->nsoil && r->soil_var >= 0; t++) {
+    const OptimVariable *v = &p->vars[r->soil_var];
+    relative_to(p->file, v->values[t], r->soils[t], sizeof r->soils[t]);
+    snprintf(r->soil_labels[t], sizeof r->soil_labels[t], "$.variables[%d].%s[%d]", r->soil_var,
+             values_key(v), t);
+  }
+  /* the families' rover files, as the cases find them (names in assets/rovers) */
+  char rnames[64][1024];
+  if (r->nfam > 64) {
+    fail(err, err_size, "%s: $.variables[%d]: %d rover families: expected at most 64", p->file,
+         r->rover_var, r->nfam);
+    rover_eval_free(r);
+    return -1;
+  }
+  for (int f = 0; f < r->nfam; f++)
+    relative_to(p->file, r->rover_var >= 0 ? p->vars[r->rover_var].values[f] : p->rover,
+                rnames[f], sizeof rnames[f]);
+  for (int k = 0; k < p->ncase; k++) {
+    EvalCase *c = &r->cases[k];
+    c->loaded = calloc((size_t)r->nsoil, sizeof *c->loaded);
+    c->is_loaded = calloc((size_t)r->nsoil, sizeof *c->is_loaded);
+    if (!c->loaded || !c->is_loaded) {
+      rover_eval_free(r);
+      return fail(err, err_size, "out of memory");
+    }
     if (read_case(r, k, err, err_size)) {
       rover_eval_free(r);
       return -1;
     }
-  /* every case loads with the baseline rover: the checks of roverlab sim, once */
-  for (int k = 0; k < p->ncase; k++) {
-    EvalCase *c = &r->cases[k];
-    SimCaseDef d = case_def(r, c, 0);
-    d.rover = rname;
-    SimCase full;
-    char cerr[4096];
-    if (sim_case_load(&d, &full, cerr, sizeof cerr)) {
-      if (strncmp(cerr, p->file, strlen(p->file)) == 0) snprintf(err, err_size, "%s", cerr);
-      else if (strncmp(cerr, "unknown scenario", 16) == 0)
-        fail(err, err_size, "%s: $.cases[%d].scenario: %s", p->file, k, cerr);
-      else fail(err, err_size, "%s: $.cases[%d] (%s): %s", p->file, k, c->name, cerr);
-      rover_eval_free(r);
-      return -1;
-    }
-    if (k == 0) {
-      snprintf(r->rover_path, sizeof r->rover_path, "%s", full.rover_path);
-      if (read_text(r->rover_path, &r->rover_text, &r->rover_len)) {
-        fail(err, err_size, "%s: cannot read (%s)", r->rover_path, strerror(errno));
-        sim_case_free(&full);
-        rover_eval_free(r);
-        return -1;
-      }
-      r->tpl = sim_rover_template_load_text(r->rover_path, r->rover_text, r->rover_len, cerr,
-                                            sizeof cerr);
-      if (!r->tpl) {
-        fail(err, err_size, "%s", cerr);
-        sim_case_free(&full);
-        rover_eval_free(r);
-        return -1;
-      }
-      if (check_variables(r, full.rover, err, err_size)) {
-        sim_case_free(&full);
-        rover_eval_free(r);
-        return -1;
-      }
-    }
-    sim_case_free(&full);
   }
+  /* every case loads with every family's baseline rover and every soil: the checks of
+   * roverlab sim, once */
+  for (int f = 0; f < r->nfam; f++)
+    for (int k = 0; k < p->ncase; k++)
+      for (int t = 0; t < r->nsoil; t++) {
+        EvalCase *c = &r->cases[k];
+        SimCaseDef d = case_def(r, c, 0, f, t);
+        d.rover = rnames[f];
+        SimCase full;
+        char cerr[4096], where[160] = "", rlabel[1400];
+        if (r->rover_var >= 0) {
+          const OptimVariable *rv = &p->vars[r->rover_var];
+          snprintf(where, sizeof where, " with rover $.variables[%d].%s[%d] (%s)", r->rover_var,
+                   values_key(rv), f, rv->values[f]);
+          snprintf(rlabel, sizeof rlabel, "%s: $.variables[%d].%s[%d]: value", p->file,
+                   r->rover_var, values_key(rv), f);
+          d.rover_label = rlabel;
+        }
+        if (sim_case_load(&d, &full, cerr, sizeof cerr)) {
+          /* a soil of the soil variable: the message from its place in the problem file */
+          const char *at = r->soil_var >= 0 ? strstr(cerr, r->soil_labels[t]) : NULL;
+          if (at) fail(err, err_size, "%s: %s", p->file, at);
+          else if (strncmp(cerr, p->file, strlen(p->file)) == 0) snprintf(err, err_size, "%s", cerr);
+          else if (strncmp(cerr, "unknown scenario", 16) == 0)
+            fail(err, err_size, "%s: $.cases[%d].scenario: %s", p->file, k, cerr);
+          else fail(err, err_size, "%s: $.cases[%d] (%s)%s: %s", p->file, k, c->name, where, cerr);
+          rover_eval_free(r);
+          return -1;
+        }
+        RoverFamily *fm = &r->fam[f];
+        if (k == 0 && t == 0) {
+          snprintf(fm->path, sizeof fm->path, "%s", full.rover_path);
+          if (read_text(fm->path, &fm->text, &fm->len)) {
+            fail(err, err_size, "%s: cannot read (%s)", fm->path, strerror(errno));
+            sim_case_free(&full);
+            rover_eval_free(r);
+            return -1;
+          }
+          fm->tpl = sim_rover_template_load_text(fm->path, fm->text, fm->len, cerr, sizeof cerr);
+          if (!fm->tpl) {
+            fail(err, err_size, "%s", cerr);
+            sim_case_free(&full);
+            rover_eval_free(r);
+            return -1;
+          }
+          if (check_variables(r, fm, full.rover, err, err_size)) {
+            sim_case_free(&full);
+            rover_eval_free(r);
+            return -1;
+          }
+        }
+        sim_case_free(&full);
+      }
   ev->nvar = p->nvar;
   ev->nobj = p->nobj;
   ev->ncon = p->ncon;

@@ -35,6 +35,8 @@ typedef struct Search {
   const OptimRunOptions *opt;
   int nvar, nobj, ncon, msel, npop;
   double *lo, *hi;
+  int *nvalues; /* nvar: a choice's number of values, 0 for other variables */
+  int nchoice;  /* choice variables */
   OptimRng rng;
   Pop pop, kids, all; /* all = pop followed by kids (2 npop) */
   int *rank;  /* 2 npop: ranks in parents + children */
@@ -582,6 +584,11 @@ static void make_children(Search *s) {
       optim_mutate(&s->rng, s->nvar, s->lo, s->hi, a->mutation_prob, a->eta_m, c2);
       round_design(s, c1);
       round_design(s, c2);
+      /* choices are categories: their values come from the parents or a mutation, whole */
+      if (s->nchoice)
+        optim_vary_choices(&s->rng, s->nvar, s->nvalues, a->crossover_prob, a->mutation_prob,
+                           q->x + (size_t)p1 * (size_t)s->nvar, q->x + (size_t)p2 * (size_t)s->nvar,
+                           c1, c2);
       if (attempt >= 10 || (!is_duplicate(s, k) && !is_duplicate(s, k + 1))) break;
     }
   }
@@ -1117,6 +1124,7 @@ static void search_free(Search *s) {
   pop_free(&s->all);
   free(s->lo);
   free(s->hi);
+  free(s->nvalues);
   free(s->rank);
   free(s->prank);
   free(s->pareto);
@@ -1147,6 +1155,7 @@ static int search_alloc(Search *s) {
   int n = s->npop, n2 = 2 * n;
   s->lo = malloc(sizeof(double) * (size_t)s->nvar);
   s->hi = malloc(sizeof(double) * (size_t)s->nvar);
+  s->nvalues = calloc((size_t)s->nvar, sizeof(int));
   s->rank = malloc(sizeof(int) * (size_t)n2);
   s->prank = malloc(sizeof(int) * (size_t)n);
   s->pareto = malloc((size_t)n);
@@ -1164,7 +1173,7 @@ static int search_alloc(Search *s) {
   s->rowcap = 48 * (size_t)(s->nvar + s->nobj + s->ncon + 4) + (size_t)s->nvar * OPTIM_NAME_MAX +
               2 * (OPTIM_DETAIL_MAX + OPTIM_OUTCOME_MAX + 240) + 64;
   s->rowbuf = malloc(s->rowcap);
-  if (!s->lo || !s->hi || !s->rank || !s->prank || !s->pareto || !s->hs || !s->crowd || !s->order || !s->chosen || !s->ref ||
+  if (!s->lo || !s->hi || !s->nvalues || !s->rank || !s->prank || !s->pareto || !s->hs || !s->crowd || !s->order || !s->chosen || !s->ref ||
       !s->ref_fs || !s->entry_of || !s->rowbuf || !s->todo || !s->todo_x || !s->todo_out)
     return -1;
   double *fg = malloc(sizeof(double) * (size_t)n * (size_t)(s->nobj + s->ncon));
@@ -1183,6 +1192,10 @@ static int search_alloc(Search *s) {
   for (int i = 0; i < s->nvar; i++) {
     s->lo[i] = s->p->vars[i].min;
     s->hi[i] = s->p->vars[i].max;
+    if (s->p->vars[i].type == OPTIM_CHOICE) {
+      s->nvalues[i] = s->p->vars[i].nvalues;
+      s->nchoice++;
+    }
   }
   /* NSGA-III's directions: the most divisions whose count fits the population */
   if (s->msel >= 3) {

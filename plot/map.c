@@ -110,8 +110,12 @@ int plot_map(const char *input, const char *out, const PlotOptions *opt, PlotInf
   if (!rc && (!v || !gx)) rc = plot_fail(err, err_size, PLOT_ERR_INPUT, "out of memory");
   double *xv = v, *yv = v + n, *cv_ = v + 2 * n, *feas = v + 3 * n, *front = v + 4 * n, *tmp = v + 5 * n;
   int oc = rc ? -1 : plot_table_find(&t, "on_front");
-  if (!rc) rc = plot_table_numbers(&t, xc, 0, xv, err, err_size);
-  if (!rc) rc = plot_table_numbers(&t, yc, 0, yv, err, err_size);
+  if (!rc) rc = plot_table_levels(&t, xc, xv, err, err_size);
+  if (!rc) rc = plot_table_levels(&t, yc, yv, err, err_size);
+  for (int r = 0; r < n && !rc; r++)
+    if (isnan(xv[r]) || isnan(yv[r]))
+      rc = plot_fail(err, err_size, PLOT_ERR_INPUT, "%s: line %d: an empty grid coordinate: "
+                     "expected a number or a choice's value", path, t.line[r]);
   if (!rc) rc = plot_table_numbers(&t, fc, 0, feas, err, err_size);
   if (!rc && cc >= 0) rc = plot_table_numbers(&t, cc, 1, cv_, err, err_size);
   if (!rc && oc >= 0) rc = plot_table_numbers(&t, oc, 0, front, err, err_size);

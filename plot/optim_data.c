@@ -21,7 +21,7 @@ static int table_values(const PlotTable *t, const PlotSearch *s, double **var, d
     return plot_fail(err, err_size, PLOT_ERR_INPUT, "%s: out of memory", t->path);
   }
   for (int k = 0; k < s->nvar && !rc; k++) {
-    rc = plot_table_numbers(t, plot_table_find(t, s->var[k]), 1, col, err, err_size);
+    rc = plot_table_levels(t, plot_table_find(t, s->var[k]), col, err, err_size);
     for (int i = 0; i < n; i++) (*var)[(size_t)i * s->nvar + k] = col[i];
   }
   for (int k = 0; k < s->nobj && !rc; k++) {

@@ -33,6 +33,10 @@ const char *plot_table_cell(const PlotTable *t, int row, int col);
  * otherwise it is an error like any non-numeric cell. */
 int plot_table_numbers(const PlotTable *t, int col, int allow_missing, double *out, char *err,
                        size_t err_size);
+/* a design variable's column: numbers as plot_table_numbers reads them (allow_missing), or,
+ * when a cell holds a name (a choice variable's value), every distinct text numbered 0, 1, ...
+ * in the order it first appears (empty cells NAN) */
+int plot_table_levels(const PlotTable *t, int col, double *out, char *err, size_t err_size);
 /* the violation column: numbers, "inf" for a failed evaluation, NAN for an empty cell */
 int plot_table_violations(const PlotTable *t, int vc, double *col, char *err, size_t err_size);
 /* the table must have rows */

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# check_rover.sh ROVERLAB OUTDIR demo|jobs|mpi|tipping|map ASSETS PROBLEMS [MPIRUN] - rover
+# check_rover.sh ROVERLAB OUTDIR demo|jobs|mpi|tipping|map|choices ASSETS PROBLEMS [MPIRUN] - rover
 # problems end to end:
 #   demo     the demo problem on a budget of one generation: pareto.csv with its variable and
 #            objective columns and feasible designs, evaluations.csv with per-case metrics,
@@ -12,12 +12,22 @@
 #            an outcome constraint a tipped design is a failed evaluation
 #   map      roverlab map on a 3 x 3 grid: map.csv's header and rows, a non-empty set S of
 #            feasible points, plots/map.png
+#   choices  the rover family and the soil as choice variables: a map over both (and two wheel
+#            radii) gives, at each point, the mass and power roverlab sim gives with that
+#            --rover, --soil and radius; a search writes the chosen names in pareto.csv and
+#            evaluations.csv, tries both families and both soils, and agrees across --jobs 1 and 2
 set -u
 exe=$1 out=$2 what=$3 assets=$4 problems=$5 mpirun=${6:-}
 rm -rf -- "$out"
 mkdir -p "$out"
 fail() { echo "FAIL: $*"; exit 1; }
 run() { "$exe" "$@" --assets "$assets" --quiet || fail "roverlab $* exited with $?"; }
+# map PROBLEM DIR HEADER ROWS: roverlab map, then map.csv's header and number of rows
+map_checked() {
+  run map "$1" --out "$2" --jobs 2
+  head -1 "$2/map.csv" | grep -qx "$3" || fail "map.csv header: $(head -1 "$2/map.csv")"
+  [ "$(wc -l < "$2/map.csv")" = $(($4 + 1)) ] || fail "map.csv: expected $4 rows"
+}
 case $what in
   demo)
     run optimize demo --out "$out/d" --jobs 2 --evaluations 20
@@ -67,17 +77,44 @@ case $what in
     echo "ok: tipped designs recorded"
     ;;
   map)
-    run map "$problems/tiny.json" --out "$out/m" --jobs 2
+    map_checked "$problems/tiny.json" "$out/m" \
+      'wheel_radius,track,mass_kg,avg_power_W_mean,outcome=completed,static_stability_p05_deg>=20,feasible,on_front' 9
     m=$out/m/map.csv
-    head -1 "$m" | grep -qx 'wheel_radius,track,mass_kg,avg_power_W_mean,outcome=completed,static_stability_p05_deg>=20,feasible,on_front' \
-      || fail "map.csv header: $(head -1 "$m")"
-    [ "$(wc -l < "$m")" = 10 ] || fail "map.csv: expected 9 rows"
     [ "$(cut -d, -f1 "$m" | sed 1d | sort -u | wc -l)" = 3 ] || fail "3 values of wheel_radius"
     grep -q '^0.11,1,' "$m" && grep -q '^0.2,1.5,' "$m" || fail "grid corners"
     [ "$(grep -c ',1,1$' "$m")" -ge 1 ] || fail "no point in S"
     [ "$(grep -c ',0,1$' "$m")" = 0 ] || fail "an infeasible point in S"
     [ -s "$out/m/plots/map.png" ] || fail "plots/map.png missing"
     echo "ok: map"
+    ;;
+  choices)
+    map_checked "$problems/choices.json" "$out/m" 'wheel_radius,rover,soil,mass_kg,avg_power_W,feasible,on_front' 8
+    m=$out/m/map.csv
+    n=0
+    while IFS=, read -r radius rover soil mass power _; do
+      run sim flat_soft --rover "$rover" --soil "$soil" --set wheel_radius="$radius" --duration 4 \
+        --out "$out/s$n"
+      # map.csv writes %.12g; metrics.json the full double
+      got=$(awk -F'[:,]' '/^\t"(mass_kg|avg_power_W)":/ && !seen[$1]++ { printf "%.12g,", $2 }' "$out/s$n/metrics.json")
+      [ "$got" = "$mass,$power," ] || fail "$rover on $soil, radius $radius: map $mass,$power, roverlab sim $got"
+      n=$((n + 1))
+    done < <(sed 1d "$m")
+    [ "$n" = 8 ] || fail "checked $n map points"
+    # the soil and the family change the result: 4 masses (2 radii x 2 families), 8 powers
+    [ "$(sed 1d "$m" | cut -d, -f4 | sort -u | wc -l)" = 4 ] || fail "masses: $(cut -d, -f4 "$m" | tr '\n' ' ')"
+    [ "$(sed 1d "$m" | cut -d, -f5 | sort -u | wc -l)" = 8 ] || fail "powers: $(cut -d, -f5 "$m" | tr '\n' ' ')"
+    run optimize "$problems/choices.json" --out "$out/j1" --jobs 1
+    run optimize "$problems/choices.json" --out "$out/j2" --jobs 2
+    for f in pareto.csv evaluations.csv; do
+      cmp -s "$out/j1/$f" "$out/j2/$f" || fail "$f differs between --jobs 1 and --jobs 2"
+    done
+    e=$out/j1/evaluations.csv
+    [ "$(wc -l < "$e")" = 25 ] || fail "evaluations.csv rows"
+    [ "$(sed 1d "$e" | cut -d, -f4 | sort -u | tr '\n' ' ')" = "exomars rocker_bogie " ] || fail "rover column: $(sed 1d "$e" | cut -d, -f4 | sort -u | tr '\n' ' ')"
+    [ "$(sed 1d "$e" | cut -d, -f5 | sort -u | tr '\n' ' ')" = "lete_sand mars_simulant " ] || fail "soil column: $(sed 1d "$e" | cut -d, -f5 | sort -u | tr '\n' ' ')"
+    sed 1d "$out/j1/pareto.csv" | cut -d, -f2,3 | grep -qvE '^(exomars|rocker_bogie),(lete_sand|mars_simulant)$' \
+      && fail "pareto.csv: a rover or soil that is not a choice"
+    echo "ok: rover and soil chosen"
     ;;
   *) fail "unknown check $what" ;;
 esac

@@ -61,6 +61,25 @@ roverlab_optim_bad(unknown_benchmark problem_unknown_benchmark.json
   "problem_unknown_benchmark.json: $.benchmark:" "value \"zdt7\"" "expected \"zdt1\", \"zdt2\", \"zdt3\", \"dtlz2\" or \"tnk\"")
 roverlab_optim_bad(choice_without_values problem_choice_without_values.json
   "problem_choice_without_values.json: $.variables[1].values:" "missing required field" "expected an array of the choice's values")
+# choices: the "choice" form, the soil and rover variables
+roverlab_optim_bad(choice_soil_continuous problem_choice_soil_continuous.json
+  "problem_choice_soil_continuous.json: $.variables[1].name:" "value \"soil\" on a continuous variable" "expected a choice of soils")
+roverlab_optim_bad(choice_and_values problem_choice_and_values.json
+  "problem_choice_and_values.json: $.variables[1]:" "both \"choice\" and \"values\"" "expected one of them")
+roverlab_optim_bad(choice_typed_integer problem_choice_typed_integer.json
+  "problem_choice_typed_integer.json: $.variables[1].type:" "value \"integer\" with \"choice\"" "expected no type, or \"choice\"")
+roverlab_optim_bad(choice_one_value problem_choice_one_value.json
+  "problem_choice_one_value.json: $.variables[1].choice:" "an array of 1 values" "expected at least two")
+roverlab_optim_bad(choice_unknown_soil problem_choice_unknown_soil.json
+  "problem_choice_unknown_soil.json: $.variables[1].choice[1]:" "value \"no_such_soil\": unknown soil" "expected one of clayey_soil")
+roverlab_optim_bad(choice_unknown_rover problem_choice_unknown_rover.json
+  "problem_choice_unknown_rover.json: $.variables[0].choice[1]:" "value \"no_such_rover\": unknown rover family" "expected one of exomars")
+roverlab_optim_bad(choice_case_soil problem_choice_case_soil.json
+  "problem_choice_case_soil.json: $.cases[1].soil:" "value \"dry_sand\" while $.variables[1] chooses the soil" "expected one or the other")
+roverlab_optim_bad(choice_rover_not_listed problem_choice_rover_not_listed.json
+  "problem_choice_rover_not_listed.json: $.rover:" "value \"four_wheel\" while $.variables[0] chooses the rover" "expected one of its values (\"exomars\", \"rocker_bogie\")")
+roverlab_optim_bad(choice_names_for_parameter problem_choice_names_for_parameter.json
+  "problem_choice_names_for_parameter.json: $.variables[0].choice[0]:" "value \"small\"" "expected a number (the value of rover parameter wheel_radius")
 roverlab_optim_bad(quantile_without_q problem_quantile_without_q.json
   "problem_quantile_without_q.json: $.objectives[0].q:" "missing required field" "expected a number in [0, 1]")
 roverlab_optim_bad(odd_population problem_odd_population.json
@@ -138,7 +157,7 @@ add_test(NAME optim_bad_map_missing COMMAND ${ROVERLAB_OPTIM_EXPECT} 2
 set_tests_properties(optim_bad_map_missing PROPERTIES LABELS optim)
 
 # ---- rover problems end to end (tests/optim/check_rover.sh)
-foreach(case demo jobs tipping map)
+foreach(case demo jobs tipping map choices)
   add_test(NAME optim_rover_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optim/check_rover.sh
     $<TARGET_FILE:roverlab> ${ROVERLAB_OPTIM_OUT}/rover_${case} ${case} ${CMAKE_SOURCE_DIR}/assets
     ${CMAKE_CURRENT_SOURCE_DIR}/optim/rover)

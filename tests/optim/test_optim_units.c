@@ -288,6 +288,69 @@ static void test_alpha(void) {
   ENSURE(memcmp(h, f, sizeof h) == 0);
 }
 
+/* choices vary as categories: 0 and 3 of four values crossed with no mutation give children
+ * holding 0 or 3 only (never 1 or 2, which blending and rounding would make), each child one
+ * parent's value per variable, both swaps seen; with mutation 1 every child's value changes,
+ * to each of the other three values about a third of the time (12,000 draws: 4,000 +- 300 is
+ * over 5 standard deviations of the binomial's 52); non-choice variables are left alone */
+static void test_choices(void) {
+  OptimRng rng;
+  optim_rng_seed(&rng, 5);
+  int nv[3] = {4, 0, 4};
+  double p1[3] = {0, 0.25, 3}, p2[3] = {3, 0.75, 0};
+  int swapped = 0, kept = 0;
+  for (int t = 0; t < 2000; t++) {
+    double c1[3] = {9, 9, 9}, c2[3] = {9, 9, 9};
+    optim_vary_choices(&rng, 3, nv, 1.0, 0.0, p1, p2, c1, c2);
+    ENSURE(c1[1] == 9 && c2[1] == 9);
+    for (int i = 0; i < 3; i += 2) {
+      ENSURE((c1[i] == p1[i] && c2[i] == p2[i]) || (c1[i] == p2[i] && c2[i] == p1[i]));
+      if (c1[i] == p2[i]) swapped++;
+      else kept++;
+    }
+  }
+  ENSURE(swapped > 1800 && kept > 1800);
+  /* no crossover: the parents' values */
+  double c1[3], c2[3];
+  optim_vary_choices(&rng, 3, nv, 0.0, 0.0, p1, p2, c1, c2);
+  ENSURE(c1[0] == 0 && c2[0] == 3 && c1[2] == 3 && c2[2] == 0);
+  int count[4] = {0};
+  for (int t = 0; t < 6000; t++) {
+    double a[3], b[3];
+    optim_vary_choices(&rng, 3, nv, 0.0, 1.0, p1, p1, a, b);
+    ENSURE(a[0] != 0 && b[0] != 0 && a[0] == floor(a[0]) && a[0] >= 1 && a[0] <= 3);
+    count[(int)a[0]]++;
+    count[(int)b[0]]++;
+  }
+  for (int k = 1; k < 4; k++) {
+    if (abs(count[k] - 4000) > 300) fprintf(stderr, "mutation to %d: %d of 12000\n", k, count[k]);
+    ENSURE(abs(count[k] - 4000) <= 300);
+  }
+}
+
+/* the "choice" form of a choice variable, and a problem whose variable chooses the rover */
+static void test_choice_form(void) {
+  const char *text =
+      "{\"cases\": [{\"scenario\": \"flat_soft\"}],"
+      " \"variables\": [{\"name\": \"rover\", \"choice\": [\"rocker_bogie\", \"exomars\"]},"
+      "   {\"name\": \"soil\", \"choice\": [\"lete_sand\", \"mars_simulant\", \"dry_sand\"]},"
+      "   {\"name\": \"wheel_radius\", \"min\": 0.1, \"max\": 0.2}],"
+      " \"objectives\": [{\"metric\": \"mass_kg\", \"sense\": \"min\"}]}";
+  char err[1024];
+  OptimProblem *p = optim_problem_parse("c.json", text, strlen(text), err, sizeof err);
+  if (!p) fprintf(stderr, "%s\n", err);
+  ENSURE(p != NULL);
+  if (!p) return;
+  ENSURE(p->vars[0].type == OPTIM_CHOICE && p->vars[0].nvalues == 2 && p->vars[0].max == 1);
+  ENSURE(strcmp(p->vars[0].values_key, "choice") == 0);
+  ENSURE(p->vars[1].type == OPTIM_CHOICE && p->vars[1].nvalues == 3 && p->vars[1].max == 2);
+  ENSURE(strcmp(p->rover, "rocker_bogie") == 0); /* the baseline: the first family */
+  char b[64];
+  optim_variable_text(&p->vars[1], 2, b, sizeof b);
+  ENSURE(strcmp(b, "dry_sand") == 0);
+  optim_problem_free(p);
+}
+
 int main(void) {
   test_format();
   test_alpha();
@@ -299,5 +362,7 @@ int main(void) {
   test_rng();
   test_das_dennis();
   test_problem();
+  test_choices();
+  test_choice_form();
   return ENSURE_DONE();
 }
