@@ -14,7 +14,9 @@ void usage_sensitivity(FILE *f) {
   fputs("usage: roverlab sensitivity PROBLEM --design FILE:ROW --out F.csv [options]\n\n"
         "The sensitivity of each objective of PROBLEM (a name in assets/problems or a path) to\n"
         "each design variable at one design: the variable columns of data row ROW (from 1) of\n"
-        "FILE, a pareto.csv or evaluations.csv of the problem. A Latin hypercube of designs\n"
+        "FILE, a pareto.csv or evaluations.csv of the problem; and to each scenario parameter\n"
+        "the problem lists in \"scenario_parameters\", one variable param@case per case that\n"
+        "has it, at the case's value. A Latin hypercube of designs\n"
         "within +-STEP of each variable's range around it (within the bounds) is evaluated,\n"
         "and each objective fitted by least squares as f0 + sum g_i (x_i - x0_i). F.csv has a\n"
         "row per objective and variable: objective, variable, gradient (g_i), elasticity\n"
@@ -302,14 +304,34 @@ int cmd_sensitivity(int argc, char **argv) {
     fprintf(stderr, "roverlab sensitivity: %s\n", err);
     return EXIT_BAD_INPUT;
   }
-  if (samples > 0 && samples < p->nvar + 1) {
-    fprintf(stderr, "roverlab sensitivity: --samples %.0f: expected at least the number of "
-            "variables + 1 (%d)\n", samples, p->nvar + 1);
+  double *x0 = malloc(sizeof(double) * (size_t)p->nvar);
+  if (!x0 || read_design(p, dfile, row, x0)) {
+    free(x0);
     optim_problem_free(p);
     return EXIT_BAD_INPUT;
   }
-  double *x0 = malloc(sizeof(double) * (size_t)p->nvar);
-  if (!x0 || read_design(p, dfile, row, x0)) {
+  /* the problem's scenario parameters join the design's variables, at each case's value */
+  if (p->nspar > 0 && !p->benchmark[0]) {
+    double *base = NULL;
+    int nvar0 = p->nvar;
+    int added = optim_rover_scenario_variables(p, assets, cli_plugin_builtin(), &base, err,
+                                               sizeof err);
+    double *grown = added >= 0 ? realloc(x0, sizeof(double) * (size_t)p->nvar) : NULL;
+    if (!grown) {
+      fprintf(stderr, "roverlab sensitivity: %s\n", added < 0 ? err : "out of memory");
+      free(base);
+      free(x0);
+      optim_problem_free(p);
+      return EXIT_BAD_INPUT;
+    }
+    x0 = grown;
+    memcpy(x0 + nvar0, base, sizeof(double) * (size_t)added);
+    free(base);
+  }
+  if (samples > 0 && samples < p->nvar + 1) {
+    fprintf(stderr, "roverlab sensitivity: --samples %.0f: expected at least the number of "
+            "variables + 1 (%d%s)\n", samples, p->nvar + 1,
+            p->nspar ? ", the scenario parameters counted" : "");
     free(x0);
     optim_problem_free(p);
     return EXIT_BAD_INPUT;

@@ -51,7 +51,18 @@ typedef struct OptimVariable {
   int nvalues;     /* choice: the values as their text (a number or a name) */
   char (*values)[OPTIM_NAME_MAX];
   const char *values_key; /* choice: the member that listed them, "choice" or "values" */
+  /* k + 1 for a scenario parameter of case k, varied by the sensitivity only
+   * (optim_rover_scenario_variables; its name is "param@case"), 0 for a design variable */
+  int scenario_case;
+  char param[OPTIM_NAME_MAX]; /* that scenario parameter's name */
 } OptimVariable;
+
+/* a scenario parameter the sensitivity varies ("scenario_parameters" in the problem file) */
+typedef struct OptimScenarioParam {
+  char name[OPTIM_NAME_MAX];
+  int has_bounds;   /* 0: the scenario file's bounds */
+  double min, max;
+} OptimScenarioParam;
 
 typedef enum OptimSense { OPTIM_MINIMIZE = 0, OPTIM_MAXIMIZE } OptimSense;
 typedef enum OptimAggregate {
@@ -133,6 +144,8 @@ typedef struct OptimProblem {
   OptimCase *cases;
   OptimAlgorithm alg;
   cJSON *rover_json; /* the `rover` member as written (owned; may be NULL) */
+  int nspar;         /* "scenario_parameters": for roverlab sensitivity */
+  OptimScenarioParam *spar;
   /* the feasible-region map (roverlab map): a grid over nmap variables, map_points[i] values
    * of variable map_var[i] from its min to its max; the others at the middle of their range */
   int nmap;
@@ -180,6 +193,16 @@ int optim_rover_evaluator(const OptimProblem *p, const char *assets_dir,
                           const char *plugin_builtin, OptimEvaluator *ev, char *err,
                           size_t err_size);
 void optim_rover_evaluator_free(OptimEvaluator *ev);
+/* appends to p's variables its "scenario_parameters" (p->spar), for the sensitivity: one
+ * continuous variable "param@case" per case whose scenario has the parameter, its bounds the
+ * problem file's or else the scenario file's, its value in the case (the case's "set", else
+ * the scenario file's) into *base (malloc'd, one per added variable). The rover evaluator then
+ * runs each case with its variables' values as scenario overrides (the case loaded again for
+ * each evaluation). Returns the number added, or -1 with err (the problem file, the JSON path,
+ * the value and what was expected). Call before optim_rover_evaluator. */
+int optim_rover_scenario_variables(OptimProblem *p, const char *assets_dir,
+                                   const char *plugin_builtin, double **base, char *err,
+                                   size_t err_size);
 
 /* ---- the feasible-region map ----------------------------------------------------------- */
 

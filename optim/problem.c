@@ -12,7 +12,8 @@
 
 static const char *const k_top_keys[] = {"name", "description", "benchmark", "rover", "variables",
                                          "objectives", "constraints", "cases", "algorithm",
-                                         "map", "seed", NULL};
+                                         "map", "seed", "scenario_parameters", NULL};
+static const char *const k_spar_keys[] = {"name", "min", "max", "description", NULL};
 static const char *const k_var_keys[] = {"name", "type", "min", "max", "values", "choice",
                                          "description", NULL};
 static const char *const k_obj_keys[] = {"metric", "name", "sense", "aggregate", "q", "good",
@@ -533,6 +534,49 @@ static int parse_seed(SimJsonCtx *c, const cJSON *seed, OptimProblem *p) {
   return 0;
 }
 
+/* "scenario_parameters": [{"name", "min", "max"}]: scenario parameters the sensitivity varies
+ * around each case's value; without bounds the scenario file's */
+static int parse_scenario_parameters(SimJsonCtx *c, const cJSON *arr, OptimProblem *p) {
+  const char *path0 = "$.scenario_parameters";
+  if (sim_json_expect_array(c, arr, path0)) return -1;
+  int n = cJSON_GetArraySize(arr);
+  p->spar = calloc((size_t)(n ? n : 1), sizeof *p->spar);
+  if (!p->spar) return sim_json_fail(c, path0, "out of memory");
+  int i = 0;
+  for (const cJSON *it = arr->child; it; it = it->next, i++) {
+    char path[64], pk[96];
+    sim_json_path_index(path, sizeof path, path0, i);
+    OptimScenarioParam *sp = &p->spar[i];
+    if (sim_json_check_keys(c, it, path, k_spar_keys) ||
+        read_name(c, it, "name", path, 1, NULL, sp->name))
+      return -1;
+    p->nspar = i + 1;
+    for (int k = 0; k < i; k++)
+      if (strcmp(p->spar[k].name, sp->name) == 0)
+        return sim_json_fail(c, sim_json_path_key(pk, sizeof pk, path, "name"), "value \"%s\": "
+                             "expected a parameter not listed before (%s[%d])", sp->name, path0, k);
+    for (int v = 0; v < p->nvar; v++)
+      if (strcmp(p->vars[v].name, sp->name) == 0)
+        return sim_json_fail(c, sim_json_path_key(pk, sizeof pk, path, "name"), "value \"%s\": "
+                             "a design variable ($.variables[%d]): expected a scenario parameter",
+                             sp->name, v);
+    const cJSON *mn = cJSON_GetObjectItemCaseSensitive(it, "min");
+    const cJSON *mx = cJSON_GetObjectItemCaseSensitive(it, "max");
+    if (!mn != !mx)
+      return sim_json_fail(c, path, "%s without %s: expected both, or neither (the scenario "
+                           "file's bounds)", mn ? "min" : "max", mn ? "max" : "min");
+    if (mn) {
+      if (sim_json_value(c, NULL, it, "min", path, 1, 0, SIM_ANY, NULL, &sp->min) ||
+          sim_json_value(c, NULL, it, "max", path, 1, 0, SIM_ANY, NULL, &sp->max))
+        return -1;
+      if (!(sp->min < sp->max))
+        return sim_json_fail(c, path, "min %.9g, max %.9g: expected min < max", sp->min, sp->max);
+      sp->has_bounds = 1;
+    }
+  }
+  return 0;
+}
+
 static int parse_algorithm(SimJsonCtx *c, const cJSON *alg, OptimProblem *p) {
   OptimAlgorithm *a = &p->alg;
   double pop = 100, evals = 10000, seed = 1;
@@ -671,7 +715,8 @@ static OptimProblem *parse_root(SimJsonCtx *c, cJSON *root, const char *file) {
     int which;
     if (read_word(c, root, "benchmark", "$", 1, 0, optim_benchmark_names(), &which)) goto fail;
     snprintf(p->benchmark, sizeof p->benchmark, "%s", optim_benchmark_names()[which]);
-    static const char *const rover_only[] = {"rover", "variables", "constraints", "cases", NULL};
+    static const char *const rover_only[] = {"rover", "variables", "constraints", "cases",
+                                             "scenario_parameters", NULL};
     for (int k = 0; rover_only[k]; k++)
       if (cJSON_GetObjectItemCaseSensitive(root, rover_only[k])) {
         char pk[64];
@@ -728,6 +773,8 @@ static OptimProblem *parse_root(SimJsonCtx *c, cJSON *root, const char *file) {
       goto fail;
     const cJSON *cons = cJSON_GetObjectItemCaseSensitive(root, "constraints");
     if (cons && parse_constraints(c, cons, p)) goto fail;
+    const cJSON *spar = cJSON_GetObjectItemCaseSensitive(root, "scenario_parameters");
+    if (spar && parse_scenario_parameters(c, spar, p)) goto fail;
     for (int i = 0; i < p->nvar; i++) {
       const OptimVariable *v = &p->vars[i];
       if (strcmp(v->name, "rover") != 0) continue;
@@ -801,6 +848,7 @@ void optim_problem_free(OptimProblem *p) {
   free(p->alg.reference);
   free(p->seed_x);
   cJSON_Delete(p->rover_json);
+  free(p->spar);
   free(p);
 }
 

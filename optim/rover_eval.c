@@ -87,6 +87,7 @@ typedef struct RoverEval {
   const OptimProblem *p;
   char assets[1024], plugins[1024];
   int soil_var, rover_var;  /* the variables that choose them, -1 when none */
+  int has_scenario_vars;    /* variables that are scenario parameters (the sensitivity's) */
   int nsoil, nfam;          /* the soils a case is loaded with (1: its own), the families */
   char (*soils)[1024];      /* nsoil soil names or paths (relative to the problem file) */
   char (*soil_labels)[160]; /* where each came from, for messages */
@@ -197,7 +198,7 @@ static int design_overrides(const RoverEval *r, const double *x, const SimCase *
   int n = 0;
   for (int i = 0; i < p->nvar; i++) {
     const OptimVariable *v = &p->vars[i];
-    if (i == r->soil_var || i == r->rover_var) continue; /* not rover parameters */
+    if (i == r->soil_var || i == r->rover_var || v->scenario_case) continue; /* not rover parameters */
     snprintf(out[n].name, sizeof out[n].name, "%s", v->name);
     if (v->type == OPTIM_CHOICE) {
       out[n].value = strtod(v->values[choice_index(v, x[i])], NULL);
@@ -291,13 +292,42 @@ static int evaluate(void *ctx, const double *x, double *f, double *g, char *outc
   const SimRoverTemplate *tpl = r->fam[fam].tpl;
   for (int k = 0; k < r->ncase; k++) {
     EvalCase *c = &r->cases[k];
-    SimCase *lc = &c->loaded[soil];
+    SimCase *lc = &c->loaded[soil], fresh;
+    /* scenario parameters varied by the sensitivity: this case loaded with their values */
+    int reload = 0, ns = 0;
+    SimOverride so[SIM_CASE_MAX_OVERRIDES];
+    if (r->has_scenario_vars) {
+      ns = c->novr;
+      memcpy(so, c->ovr, sizeof(SimOverride) * (size_t)c->novr);
+      for (int i = 0; i < p->nvar; i++) {
+        if (p->vars[i].scenario_case != k + 1) continue;
+        int t = 0;
+        while (t < ns && strcmp(so[t].name, p->vars[i].param) != 0) t++;
+        if (t == ns && ns == SIM_CASE_MAX_OVERRIDES) continue;
+        if (t == ns) snprintf(so[ns++].name, sizeof so[0].name, "%s", p->vars[i].param);
+        so[t].value = x[i];
+        reload = 1;
+      }
+      if (reload) {
+        SimCaseDef d = case_def(r, c, 1, fam, soil);
+        d.ovr = so;
+        d.novr = ns;
+        if (sim_case_load(&d, &fresh, err, sizeof err)) {
+          snprintf(outcome, outcome_size, "refused@%.20s", c->name);
+          add_text(detail, detail_size, &dk, "%s%s: refused: %s", dk ? "; " : "", c->name, err);
+          failed = 1;
+          break;
+        }
+        lc = &fresh;
+      }
+    }
     /* the design's rover: one for every case without rover overrides of its own */
     SimRover *rv = lc->nrover_ovr ? NULL : shared;
     if (!rv) {
       int n = design_overrides(r, x, lc, r->ovr);
       rv = sim_rover_template_build(tpl, r->ovr, n, err, sizeof err);
       if (!rv) {
+        if (reload) sim_case_free(&fresh);
         snprintf(outcome, outcome_size, "bad_design");
         add_text(detail, detail_size, &dk, "%s%s: rover: %s", dk ? "; " : "", c->name, err);
         failed = 1;
@@ -307,6 +337,10 @@ static int evaluate(void *ctx, const double *x, double *f, double *g, char *outc
     }
     SimMetrics *m = &r->m[k];
     SimCaseDef d = case_def(r, c, 1, fam, soil);
+    if (reload) {
+      d.ovr = so;
+      d.novr = ns;
+    }
     int rc = -1;
     if (sim_case_check_speed(&d, lc->scenario, rv, err, sizeof err) == 0) {
       SimRunOptions opt = {.telemetry = NULL, .soils = lc->soils};
@@ -319,6 +353,7 @@ static int evaluate(void *ctx, const double *x, double *f, double *g, char *outc
       }
     }
     if (rv != shared) sim_rover_free(rv);
+    if (reload) sim_case_free(&fresh);
     if (rc) {
       snprintf(outcome, outcome_size, "refused@%.20s", c->name);
       add_text(detail, detail_size, &dk, "%s%s: refused: %s", dk ? "; " : "", c->name, err);
@@ -449,7 +484,7 @@ static int check_variables(RoverEval *r, const RoverFamily *fm, const SimRover *
   sim_rover_param_names(base, names, sizeof names);
   for (int i = 0; i < p->nvar; i++) {
     const OptimVariable *v = &p->vars[i];
-    if (i == r->soil_var || i == r->rover_var) continue;
+    if (i == r->soil_var || i == r->rover_var || v->scenario_case) continue;
     int known = 0;
     size_t n = strlen(v->name);
     for (const char *s = names; (s = strstr(s, v->name)) != NULL; s += n)
@@ -546,6 +581,7 @@ int optim_rover_evaluator(const OptimProblem *p, const char *assets_dir,
     if (strcmp(p->vars[i].name, "soil") == 0) r->soil_var = i;
     if (strcmp(p->vars[i].name, "rover") == 0) r->rover_var = i;
   }
+  for (int i = 0; i < p->nvar; i++) r->has_scenario_vars |= p->vars[i].scenario_case > 0;
   r->nsoil = r->soil_var >= 0 ? p->vars[r->soil_var].nvalues : 1;
   r->nfam = r->rover_var >= 0 ? p->vars[r->rover_var].nvalues : 1;
   r->soils = calloc((size_t)r->nsoil, sizeof *r->soils);
@@ -651,4 +687,175 @@ void optim_rover_evaluator_free(OptimEvaluator *ev) {
   if (!ev || ev->evaluate != evaluate) return;
   rover_eval_free(ev->ctx);
   memset(ev, 0, sizeof *ev);
+}
+
+/* ---- scenario parameters for the sensitivity ------------------------------------------- */
+
+/* the "parameters" entry `name` of scenario file `file`: its value and, when given, bounds.
+ * 0, 1 when the file has no such entry, -1 when the file cannot be read */
+static int scenario_file_param(const char *file, const char *name, double *value, int *bounded,
+                               double *lo, double *hi) {
+  char *text = NULL;
+  size_t len = 0;
+  if (read_text(file, &text, &len)) return -1;
+  cJSON *root = cJSON_ParseWithLength(text, len);
+  free(text);
+  if (!root) return -1;
+  const cJSON *pars = cJSON_GetObjectItemCaseSensitive(root, "parameters");
+  const cJSON *e = pars ? cJSON_GetObjectItemCaseSensitive(pars, name) : NULL;
+  int rc = 1;
+  *bounded = 0;
+  if (cJSON_IsNumber(e)) {
+    *value = e->valuedouble;
+    rc = 0;
+  } else if (cJSON_IsObject(e)) {
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(e, "value");
+    const cJSON *mn = cJSON_GetObjectItemCaseSensitive(e, "min");
+    const cJSON *mx = cJSON_GetObjectItemCaseSensitive(e, "max");
+    if (cJSON_IsNumber(v)) {
+      *value = v->valuedouble;
+      rc = 0;
+      if (cJSON_IsNumber(mn) && cJSON_IsNumber(mx)) {
+        *bounded = 1;
+        *lo = mn->valuedouble;
+        *hi = mx->valuedouble;
+      }
+    }
+  }
+  cJSON_Delete(root);
+  return rc;
+}
+
+int optim_rover_scenario_variables(OptimProblem *p, const char *assets_dir,
+                                   const char *plugin_builtin, double **base, char *err,
+                                   size_t err_size) {
+  *base = NULL;
+  if (p->nspar == 0) return 0;
+  int cap = p->nspar * p->ncase, added = 0;
+  double *b = malloc(sizeof(double) * (size_t)cap);
+  OptimVariable *vars = realloc(p->vars, sizeof *vars * (size_t)(p->nvar + cap));
+  if (!b || !vars) {
+    free(b);
+    if (vars) p->vars = vars;
+    return fail(err, err_size, "out of memory");
+  }
+  p->vars = vars;
+  int nvar0 = p->nvar;
+  char *found = calloc((size_t)p->nspar, 1);
+  char known[4096] = "";
+  size_t nk = 0;
+  int rc = -1;
+  if (!found) {
+    fail(err, err_size, "out of memory");
+    goto done;
+  }
+  for (int k = 0; k < p->ncase; k++) {
+    const OptimCase *oc = &p->cases[k];
+    /* the case as the evaluator loads it: scenario, variant, soil, model and "set" */
+    char scen[1024], soil[1024], names[2048];
+    relative_to(p->file, oc->scenario, scen, sizeof scen);
+    const cJSON *js = cJSON_GetObjectItemCaseSensitive(oc->json, "soil");
+    const cJSON *jm = cJSON_GetObjectItemCaseSensitive(oc->json, "model");
+    const cJSON *set = cJSON_GetObjectItemCaseSensitive(oc->json, "set");
+    if (cJSON_IsString(js)) relative_to(p->file, js->valuestring, soil, sizeof soil);
+    SimOverride ovr[SIM_CASE_MAX_OVERRIDES];
+    int novr = 0;
+    for (const cJSON *e = set ? set->child : NULL; e && novr < SIM_CASE_MAX_OVERRIDES; e = e->next) {
+      snprintf(ovr[novr].name, sizeof ovr[novr].name, "%s", e->string);
+      ovr[novr++].value = e->valuedouble;
+    }
+    SimCaseDef d = {.scenario = scen, .variant = oc->variant, .soil = cJSON_IsString(js) ? soil : NULL,
+                    .model = cJSON_IsString(jm) ? jm->valuestring : NULL, .ovr = ovr, .novr = novr,
+                    .speed_m_s = -1, .assets_dir = assets_dir, .plugin_builtin = plugin_builtin,
+                    .no_rover = 1};
+    SimCase sc;
+    char cerr[4096];
+    if (sim_case_load(&d, &sc, cerr, sizeof cerr)) {
+      fail(err, err_size, "%s: $.cases[%d] (%s): %s", p->file, k, oc->name, cerr);
+      goto done;
+    }
+    sim_scenario_param_names(sc.scenario, names, sizeof names);
+    nk += (size_t)snprintf(known + nk, nk < sizeof known ? sizeof known - nk : 0, "%s%s: %s",
+                           nk ? "; " : "", oc->name, names[0] ? names : "none");
+    if (nk >= sizeof known) nk = sizeof known - 1;
+    for (int i = 0; i < p->nspar; i++) {
+      const OptimScenarioParam *sp = &p->spar[i];
+      size_t n = strlen(sp->name);
+      int has = 0;
+      for (const char *q = names; (q = strstr(q, sp->name)) != NULL; q += n)
+        has |= (q == names || q[-1] == ' ') && (q[n] == ',' || q[n] == 0);
+      if (!has) continue;
+      found[i] = 1;
+      double value = NAN, lo = sp->min, hi = sp->max, flo = 0, fhi = 0;
+      int bounded = 0;
+      int fr = scenario_file_param(sc.scenario->file, sp->name, &value, &bounded, &flo, &fhi);
+      for (int t = 0; t < novr; t++)
+        if (strcmp(ovr[t].name, sp->name) == 0) {
+          value = ovr[t].value;
+          fr = 0;
+        }
+      for (int a = 0; oc->variant > 0 && a < sc.scenario->nvar_axis; a++)
+        if (strcmp(sc.scenario->var_axis[a].name, sp->name) == 0) fr = 2;
+      if (fr) {
+        fail(err, err_size, "%s: $.scenario_parameters[%d].name: value \"%s\": %s in case %s "
+             "(%s): expected a parameter of the scenario's \"parameters\" block that its "
+             "variant does not vary", p->file, i, sp->name,
+             fr == 2 ? "varied by the variant" : fr < 0 ? "the scenario file cannot be read"
+                                                         : "a derived parameter",
+             oc->name, sc.scenario->file);
+        sim_case_free(&sc);
+        goto done;
+      }
+      if (!sp->has_bounds) {
+        if (!bounded) {
+          fail(err, err_size, "%s: $.scenario_parameters[%d]: \"%s\" without min and max, and "
+               "the scenario file %s gives none: expected min and max", p->file, i, sp->name,
+               sc.scenario->file);
+          sim_case_free(&sc);
+          goto done;
+        }
+        lo = flo;
+        hi = fhi;
+      }
+      if (!(value >= lo && value <= hi)) {
+        fail(err, err_size, "%s: $.scenario_parameters[%d]: \"%s\" is %.9g in case %s: expected "
+             "bounds that hold it (min %.9g, max %.9g)", p->file, i, sp->name, value, oc->name,
+             lo, hi);
+        sim_case_free(&sc);
+        goto done;
+      }
+      OptimVariable *v = &p->vars[p->nvar];
+      memset(v, 0, sizeof *v);
+      if (snprintf(v->name, sizeof v->name, "%s@%s", sp->name, oc->name) >= (int)sizeof v->name) {
+        fail(err, err_size, "%s: $.scenario_parameters[%d].name: \"%s@%s\": expected a column "
+             "name of at most %d characters", p->file, i, sp->name, oc->name, OPTIM_NAME_MAX - 1);
+        sim_case_free(&sc);
+        goto done;
+      }
+      v->type = OPTIM_CONTINUOUS;
+      v->min = lo;
+      v->max = hi;
+      v->scenario_case = k + 1;
+      snprintf(v->param, sizeof v->param, "%s", sp->name);
+      b[added++] = value;
+      p->nvar++;
+    }
+    sim_case_free(&sc);
+  }
+  for (int i = 0; i < p->nspar; i++)
+    if (!found[i]) {
+      fail(err, err_size, "%s: $.scenario_parameters[%d].name: value \"%s\": no case's scenario "
+           "has it: expected a scenario parameter (%s)", p->file, i, p->spar[i].name, known);
+      goto done;
+    }
+  rc = added;
+done:
+  free(found);
+  if (rc < 0) {
+    p->nvar = nvar0;
+    free(b);
+  } else {
+    *base = b;
+  }
+  return rc;
 }

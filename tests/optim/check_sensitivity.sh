@@ -2,7 +2,8 @@
 # check_sensitivity.sh ROVERLAB OUTDIR ASSETS FIXTURES - roverlab sensitivity end to end on the
 # benchmarks: a ZDT1 design from the pareto.csv of a small search (f1 = x1: gradient 1 on x1,
 # 0 elsewhere, R² 1), a row of its evaluations.csv, a TNK design (f1 = x1, f2 = x2) from a
-# fixture, the same CSV for the same seed, and the columns
+# fixture, the same CSV for the same seed, and the columns; then a rover problem whose
+# scenario parameter (the slope of a climb) joins the wheel radius as a regressor
 set -u
 exe=$1 out=$2 assets=$3 fix=$4
 rm -rf -- "$out"
@@ -41,4 +42,18 @@ rc=$?
 [ $rc = 1 ] || fail "--out /dev/full exited with $rc"
 grep -q '/dev/full: write error' "$out/full.err" || fail "--out /dev/full: $(cat "$out/full.err")"
 [ -c /dev/full ] || fail "/dev/full is no longer a device"
-echo "ok: sensitivity on zdt1 and tnk"
+# a scenario parameter: slope_deg of the case "climb" (slope_soft, 10 deg, window +-5 deg)
+# beside wheel_radius. The mass does not depend on the ground: its range effect is below 1e-4
+# (what the fit leaks from the mass's curvature in the radius is ~3e-6). Climbing power grows
+# with the slope by about m g v cos(10 deg) = 300 kg x 3.71 m/s2 x 0.03 m/s x 0.98 per radian,
+# 0.57 W/deg at full speed, less over the speed ramp: 0.31-0.38 W/deg on seeds 1-3 with R²
+# 0.98-0.99. A slope that the evaluator did not apply gives 0, and fails [0.1, 1] W/deg.
+sens "$fix/problem_scenario.json" --design "$fix/design_scenario.csv:1" --out "$out/slope.csv" \
+  --samples 9 --step 0.25 --seed 1 --jobs 2 --quiet
+[ "$(cut -d, -f1,2 "$out/slope.csv" | tr '\n' ' ')" = \
+  "objective,variable mass_kg,wheel_radius mass_kg,slope_deg@climb avg_power_W,wheel_radius avg_power_W,slope_deg@climb " ] ||
+  fail "slope.csv rows: $(cut -d, -f1,2 "$out/slope.csv" | tr '\n' ' ')"
+awk -F, '$1 == "mass_kg" && $2 == "slope_deg@climb" { e = $5 < 0 ? -$5 : $5; if (e >= 1e-4) { print "mass on slope: " $0; bad = 1 } }
+  $1 == "avg_power_W" && $2 == "slope_deg@climb" { if (!($3 > 0.1 && $3 < 1) || !($6 > 0.9)) { print "power on slope: " $0; bad = 1 } }
+  END { exit bad }' "$out/slope.csv" || fail "the slope's sensitivity"
+echo "ok: sensitivity on zdt1, tnk and a scenario parameter"

@@ -185,6 +185,19 @@ function(roverlab_sens_bad name design)
     --out ${ROVERLAB_OPTIM_OUT}/sensitivity_bad_${name}.csv)
   set_tests_properties(optim_sensitivity_bad_${name} PROPERTIES LABELS optim)
 endfunction()
+# scenario parameters of a problem that no case has, whose bounds miss the case's value, or
+# that have no bounds anywhere
+foreach(case unknown outside no_bounds)
+  set(msg_unknown "$.scenario_parameters[0].name:" "value \"step_height\": no case's scenario has it" "expected a scenario parameter (climb: slope_deg)")
+  set(msg_outside "$.scenario_parameters[0]:" "\"slope_deg\" is 10 in case climb" "expected bounds that hold it (min 12, max 25)")
+  set(msg_no_bounds "$.scenario_parameters[0]:" "\"slope_deg\" without min and max" "expected min and max")
+  add_test(NAME optim_sensitivity_bad_scenario_${case} COMMAND ${ROVERLAB_OPTIM_EXPECT} 2
+    "problem_scenario_${case}.json: " ${msg_${case}}
+    -- sensitivity ${CMAKE_CURRENT_SOURCE_DIR}/optim/sens/problem_scenario_${case}.json
+    --design ${CMAKE_CURRENT_SOURCE_DIR}/optim/sens/design_scenario.csv:1
+    --assets ${CMAKE_SOURCE_DIR}/assets --jobs 1 --out ${ROVERLAB_OPTIM_OUT}/sensitivity_bad_scenario.csv)
+  set_tests_properties(optim_sensitivity_bad_scenario_${case} PROPERTIES LABELS optim)
+endforeach()
 roverlab_sens_bad(no_row ${ROVERLAB_SENS_FIX}/design_tnk.csv
   "--design \"" "design_tnk.csv\": expected FILE:ROW" "a data row from 1")
 roverlab_sens_bad(row_zero ${ROVERLAB_SENS_FIX}/design_tnk.csv:0
