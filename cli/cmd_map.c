@@ -28,18 +28,6 @@ void usage_map(FILE *f) {
         f);
 }
 
-static int flag_whole(const char *flag, const char *text, double lo, double hi, double *out) {
-  char *end = NULL;
-  double v = strtod(text, &end);
-  if (end == text || *end || !isfinite(v) || v != floor(v) || v < lo || v > hi) {
-    fprintf(stderr, "roverlab map: %s \"%s\": expected a whole number from %.0f to %.0f\n", flag,
-            text, lo, hi);
-    return -1;
-  }
-  *out = v;
-  return 0;
-}
-
 typedef struct MapProgress {
   double start, next;
 } MapProgress;
@@ -64,37 +52,14 @@ int cmd_map(int argc, char **argv) {
   const char *problem = NULL, *out = NULL, *assets_flag = NULL;
   double jobs = -1, points = -1;
   int quiet = 0;
-  for (int i = 0; i < argc; i++) {
-    const char *a = argv[i];
-    const char *val = (i + 1 < argc) ? argv[i + 1] : NULL;
-    int takes = strcmp(a, "--out") == 0 || strcmp(a, "--jobs") == 0 ||
-                strcmp(a, "--assets") == 0 || strcmp(a, "--points") == 0;
-    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-      usage_map(stdout);
-      return 0;
-    }
-    if (takes && !val) {
-      fprintf(stderr, "roverlab map: %s needs a value\n", a);
-      return EXIT_BAD_INPUT;
-    }
-    if (strcmp(a, "--out") == 0) out = argv[++i];
-    else if (strcmp(a, "--assets") == 0) assets_flag = argv[++i];
-    else if (strcmp(a, "--jobs") == 0) {
-      if (flag_whole(a, argv[++i], 1, 1024, &jobs)) return EXIT_BAD_INPUT;
-    } else if (strcmp(a, "--points") == 0) {
-      if (flag_whole(a, argv[++i], 2, 1000, &points)) return EXIT_BAD_INPUT;
-    } else if (strcmp(a, "--quiet") == 0) {
-      quiet = 1;
-    } else if (a[0] == '-') {
-      fprintf(stderr, "roverlab map: unknown option \"%s\" (see roverlab map --help)\n", a);
-      return EXIT_BAD_INPUT;
-    } else if (!problem) {
-      problem = a;
-    } else {
-      fprintf(stderr, "roverlab map: a second problem \"%s\": expected one\n", a);
-      return EXIT_BAD_INPUT;
-    }
-  }
+  const CliFlag flags[] = {{"--out", CLI_FLAG_TEXT, 0, 0, &out},
+                           {"--assets", CLI_FLAG_TEXT, 0, 0, &assets_flag},
+                           {"--jobs", CLI_FLAG_WHOLE, 1, 1024, &jobs},
+                           {"--points", CLI_FLAG_WHOLE, 2, 1000, &points},
+                           {"--quiet", CLI_FLAG_SWITCH, 0, 0, &quiet}};
+  int pr = cli_parse_problem_flags("map", argc, argv, flags, (int)(sizeof flags / sizeof flags[0]),
+                                   usage_map, &problem);
+  if (pr) return pr > 0 ? 0 : EXIT_BAD_INPUT;
   if (!problem) {
     fprintf(stderr, "roverlab map: no problem: expected a name in assets/problems or a path (see "
             "roverlab map --help)\n");

@@ -31,19 +31,6 @@ void usage_optimize(FILE *f) {
         f);
 }
 
-/* a whole number in [lo, hi] from a flag (prints the error) */
-static int flag_whole(const char *flag, const char *text, double lo, double hi, double *out) {
-  char *end = NULL;
-  double v = strtod(text, &end);
-  if (end == text || *end || !isfinite(v) || v != floor(v) || v < lo || v > hi) {
-    fprintf(stderr, "roverlab optimize: %s \"%s\": expected a whole number from %.0f to %.0f\n",
-            flag, text, lo, hi);
-    return -1;
-  }
-  *out = v;
-  return 0;
-}
-
 static void print_progress(void *user, const OptimProgress *p) {
   (void)user;
   char hv[32] = "-";
@@ -85,43 +72,17 @@ static int optimize(int argc, char **argv, int rank, int size) {
   const char *problem = NULL, *out = NULL, *assets_flag = NULL, *seed_map = NULL;
   double seed = -1, evals = -1, jobs = -1;
   int resume = 0, quiet = 0;
-  for (int i = 0; i < argc; i++) {
-    const char *a = argv[i];
-    const char *val = (i + 1 < argc) ? argv[i + 1] : NULL;
-    int takes = strcmp(a, "--out") == 0 || strcmp(a, "--seed") == 0 ||
-                strcmp(a, "--evaluations") == 0 || strcmp(a, "--jobs") == 0 ||
-                strcmp(a, "--assets") == 0 || strcmp(a, "--seed-map") == 0;
-    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-      usage_optimize(stdout);
-      return 0;
-    }
-    if (takes && !val) {
-      fprintf(stderr, "roverlab optimize: %s needs a value\n", a);
-      return EXIT_BAD_INPUT;
-    }
-    if (strcmp(a, "--out") == 0) out = argv[++i];
-    else if (strcmp(a, "--assets") == 0) assets_flag = argv[++i];
-    else if (strcmp(a, "--seed-map") == 0) seed_map = argv[++i];
-    else if (strcmp(a, "--seed") == 0) {
-      if (flag_whole(a, argv[++i], 0, 9007199254740992.0, &seed)) return EXIT_BAD_INPUT;
-    } else if (strcmp(a, "--evaluations") == 0) {
-      if (flag_whole(a, argv[++i], 1, 1e9, &evals)) return EXIT_BAD_INPUT;
-    } else if (strcmp(a, "--jobs") == 0) {
-      if (flag_whole(a, argv[++i], 1, 1024, &jobs)) return EXIT_BAD_INPUT;
-    } else if (strcmp(a, "--resume") == 0) {
-      resume = 1;
-    } else if (strcmp(a, "--quiet") == 0) {
-      quiet = 1;
-    } else if (a[0] == '-') {
-      fprintf(stderr, "roverlab optimize: unknown option \"%s\" (see roverlab optimize --help)\n", a);
-      return EXIT_BAD_INPUT;
-    } else if (!problem) {
-      problem = a;
-    } else {
-      fprintf(stderr, "roverlab optimize: a second problem \"%s\": expected one\n", a);
-      return EXIT_BAD_INPUT;
-    }
-  }
+  const CliFlag flags[] = {{"--out", CLI_FLAG_TEXT, 0, 0, &out},
+                           {"--assets", CLI_FLAG_TEXT, 0, 0, &assets_flag},
+                           {"--seed-map", CLI_FLAG_TEXT, 0, 0, &seed_map},
+                           {"--seed", CLI_FLAG_WHOLE, 0, 9007199254740992.0, &seed},
+                           {"--evaluations", CLI_FLAG_WHOLE, 1, 1e9, &evals},
+                           {"--jobs", CLI_FLAG_WHOLE, 1, 1024, &jobs},
+                           {"--resume", CLI_FLAG_SWITCH, 0, 0, &resume},
+                           {"--quiet", CLI_FLAG_SWITCH, 0, 0, &quiet}};
+  int pr = cli_parse_problem_flags("optimize", argc, argv, flags,
+                                   (int)(sizeof flags / sizeof flags[0]), usage_optimize, &problem);
+  if (pr) return pr > 0 ? 0 : EXIT_BAD_INPUT;
   if (rank > 0) quiet = 1;
   if (!problem) {
     fprintf(stderr, "roverlab optimize: no problem: expected a name in assets/problems or a path "

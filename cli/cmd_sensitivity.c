@@ -37,18 +37,6 @@ void usage_sensitivity(FILE *f) {
         f);
 }
 
-static int flag_whole(const char *flag, const char *text, double lo, double hi, double *out) {
-  char *end = NULL;
-  double v = strtod(text, &end);
-  if (end == text || *end || !isfinite(v) || v != floor(v) || v < lo || v > hi) {
-    fprintf(stderr, "roverlab sensitivity: %s \"%s\": expected a whole number from %.0f to %.0f\n",
-            flag, text, lo, hi);
-    return -1;
-  }
-  *out = v;
-  return 0;
-}
-
 /* ---- the design from a CSV row ----------------------------------------------------------- */
 
 /* the next field of a CSV record starting at *pos into buf; sets *eol at the record's end.
@@ -216,52 +204,26 @@ static void on_progress(void *user, long done, long total) {
 }
 
 int cmd_sensitivity(int argc, char **argv) {
-  const char *problem = NULL, *out = NULL, *design = NULL, *assets_flag = NULL;
+  const char *problem = NULL, *out = NULL, *design = NULL, *assets_flag = NULL, *step_text = NULL;
   double jobs = -1, samples = 0, seed = -1, step = 0.05;
   int quiet = 0;
-  for (int i = 0; i < argc; i++) {
-    const char *a = argv[i];
-    const char *val = (i + 1 < argc) ? argv[i + 1] : NULL;
-    int takes = strcmp(a, "--out") == 0 || strcmp(a, "--jobs") == 0 ||
-                strcmp(a, "--assets") == 0 || strcmp(a, "--design") == 0 ||
-                strcmp(a, "--samples") == 0 || strcmp(a, "--seed") == 0 ||
-                strcmp(a, "--step") == 0;
-    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-      usage_sensitivity(stdout);
-      return 0;
-    }
-    if (takes && !val) {
-      fprintf(stderr, "roverlab sensitivity: %s needs a value\n", a);
-      return EXIT_BAD_INPUT;
-    }
-    if (strcmp(a, "--out") == 0) out = argv[++i];
-    else if (strcmp(a, "--assets") == 0) assets_flag = argv[++i];
-    else if (strcmp(a, "--design") == 0) design = argv[++i];
-    else if (strcmp(a, "--jobs") == 0) {
-      if (flag_whole(a, argv[++i], 1, 1024, &jobs)) return EXIT_BAD_INPUT;
-    } else if (strcmp(a, "--samples") == 0) {
-      if (flag_whole(a, argv[++i], 2, 100000, &samples)) return EXIT_BAD_INPUT;
-    } else if (strcmp(a, "--seed") == 0) {
-      if (flag_whole(a, argv[++i], 0, 9007199254740992.0, &seed)) return EXIT_BAD_INPUT;
-    } else if (strcmp(a, "--step") == 0) {
-      char *end = NULL;
-      const char *s = argv[++i];
-      step = strtod(s, &end);
-      if (end == s || *end || !(step > 0 && step <= 1)) {
-        fprintf(stderr, "roverlab sensitivity: --step \"%s\": expected a number above 0 and at "
-                "most 1 (a fraction of each variable's range)\n", s);
-        return EXIT_BAD_INPUT;
-      }
-    } else if (strcmp(a, "--quiet") == 0) {
-      quiet = 1;
-    } else if (a[0] == '-') {
-      fprintf(stderr, "roverlab sensitivity: unknown option \"%s\" (see roverlab sensitivity "
-              "--help)\n", a);
-      return EXIT_BAD_INPUT;
-    } else if (!problem) {
-      problem = a;
-    } else {
-      fprintf(stderr, "roverlab sensitivity: a second problem \"%s\": expected one\n", a);
+  const CliFlag flags[] = {{"--out", CLI_FLAG_TEXT, 0, 0, &out},
+                           {"--assets", CLI_FLAG_TEXT, 0, 0, &assets_flag},
+                           {"--design", CLI_FLAG_TEXT, 0, 0, &design},
+                           {"--jobs", CLI_FLAG_WHOLE, 1, 1024, &jobs},
+                           {"--samples", CLI_FLAG_WHOLE, 2, 100000, &samples},
+                           {"--seed", CLI_FLAG_WHOLE, 0, 9007199254740992.0, &seed},
+                           {"--step", CLI_FLAG_TEXT, 0, 0, &step_text},
+                           {"--quiet", CLI_FLAG_SWITCH, 0, 0, &quiet}};
+  int pr = cli_parse_problem_flags("sensitivity", argc, argv, flags,
+                                   (int)(sizeof flags / sizeof flags[0]), usage_sensitivity, &problem);
+  if (pr) return pr > 0 ? 0 : EXIT_BAD_INPUT;
+  if (step_text) {
+    char *end = NULL;
+    step = strtod(step_text, &end);
+    if (end == step_text || *end || !(step > 0 && step <= 1)) {
+      fprintf(stderr, "roverlab sensitivity: --step \"%s\": expected a number above 0 and at "
+              "most 1 (a fraction of each variable's range)\n", step_text);
       return EXIT_BAD_INPUT;
     }
   }

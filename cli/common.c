@@ -79,6 +79,55 @@ int cli_flag_real(const char *cmd, const char *flag, const char *text, double *o
   return 0;
 }
 
+int cli_flag_whole(const char *cmd, const char *flag, const char *text, double lo, double hi,
+                   double *out) {
+  char *end = NULL;
+  double v = strtod(text, &end);
+  if (end == text || *end || !isfinite(v) || v != floor(v) || v < lo || v > hi) {
+    fprintf(stderr, "roverlab %s: %s \"%s\": expected a whole number from %.0f to %.0f\n", cmd,
+            flag, text, lo, hi);
+    return -1;
+  }
+  *out = v;
+  return 0;
+}
+
+int cli_parse_problem_flags(const char *cmd, int argc, char **argv, const CliFlag *flags,
+                            int nflag, void (*usage)(FILE *), const char **problem) {
+  *problem = NULL;
+  for (int i = 0; i < argc; i++) {
+    const char *a = argv[i];
+    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+      usage(stdout);
+      return 1;
+    }
+    const CliFlag *fl = NULL;
+    for (int k = 0; k < nflag && !fl; k++)
+      if (strcmp(a, flags[k].name) == 0) fl = &flags[k];
+    if (fl && fl->kind == CLI_FLAG_SWITCH) {
+      *(int *)fl->dst = 1;
+    } else if (fl) {
+      if (i + 1 >= argc) {
+        fprintf(stderr, "roverlab %s: %s needs a value\n", cmd, a);
+        return -1;
+      }
+      const char *val = argv[++i];
+      if (fl->kind == CLI_FLAG_TEXT) *(const char **)fl->dst = val;
+      else if (cli_flag_whole(cmd, a, val, fl->lo, fl->hi, fl->dst)) return -1;
+    } else if (a[0] == '-') {
+      fprintf(stderr, "roverlab %s: unknown option \"%s\" (see roverlab %s --help)\n", cmd, a,
+              cmd);
+      return -1;
+    } else if (!*problem) {
+      *problem = a;
+    } else {
+      fprintf(stderr, "roverlab %s: a second problem \"%s\": expected one\n", cmd, a);
+      return -1;
+    }
+  }
+  return 0;
+}
+
 int cli_flag_speed(const char *text, double *out) {
   char *end = NULL;
   double v = strtod(text, &end);

@@ -20,6 +20,29 @@ int cli_flag_number(const char *flag, const char *text, double *out);
 /* any finite number (prints the error, naming the command) */
 int cli_flag_real(const char *cmd, const char *flag, const char *text, double *out);
 
+/* a whole number in [lo, hi] from a flag's value (prints the error, naming the command) */
+int cli_flag_whole(const char *cmd, const char *flag, const char *text, double lo, double hi,
+                   double *out);
+
+/* the flags of a command that takes one problem (optimize, map, sensitivity) */
+typedef enum CliFlagKind {
+  CLI_FLAG_TEXT,   /* --name VALUE into a const char * */
+  CLI_FLAG_WHOLE,  /* --name N, a whole number in [lo, hi], into a double */
+  CLI_FLAG_SWITCH  /* --name, sets an int to 1 */
+} CliFlagKind;
+typedef struct CliFlag {
+  const char *name;
+  CliFlagKind kind;
+  double lo, hi;
+  void *dst;
+} CliFlag;
+/* parses argv for command cmd ("optimize"): the flags of the table (nflag of them) and one
+ * PROBLEM argument into *problem (NULL when none is given); --help or -h prints usage on
+ * stdout. Returns 0, 1 after --help (the command exits 0), or -1 after printing the error (a
+ * flag without its value, a bad number, an unknown option, a second problem). */
+int cli_parse_problem_flags(const char *cmd, int argc, char **argv, const CliFlag *flags,
+                            int nflag, void (*usage)(FILE *), const char **problem);
+
 /* a speed from --speed: a finite number >= 0 (prints the error) */
 int cli_flag_speed(const char *text, double *out);
 /* closes an output stream; on a write error (full disk, /dev/full) prints it, removes the
