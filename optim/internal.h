@@ -172,6 +172,10 @@ int optim_mpi_evaluate(int size, int nvar, int nobj, int ncon, int n, const doub
  * arithmetic; returns the length */
 size_t optim_format_g12(char *b, double v);
 
+/* writes root as indented JSON and a newline to path, then frees root; 0, or -1 when the text
+ * cannot be made or the file written */
+int optim_write_json(cJSON *root, const char *path);
+
 /* checks f and g of a successful evaluation: a NaN or infinity turns it into OPTIM_NONFINITE */
 void optim_eval_check(OptimEval *e, int nobj, int ncon);
 

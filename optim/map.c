@@ -77,19 +77,7 @@ static int write_search_json(const OptimProblem *p, const char *path) {
   }
   cJSON *cons = cJSON_AddArrayToObject(root, "constraints");
   for (int k = 0; k < p->ncon; k++) cJSON_AddItemToArray(cons, cJSON_CreateString(p->cons[k].name));
-  char *text = cJSON_Print(root);
-  cJSON_Delete(root);
-  if (!text) return -1;
-  FILE *f = fopen(path, "w");
-  int rc = -1;
-  if (f) {
-    fputs(text, f);
-    fputc('\n', f);
-    int bad = ferror(f);
-    rc = (fclose(f) || bad) ? -1 : 0;
-  }
-  free(text);
-  return rc;
+  return optim_write_json(root, path);
 }
 
 typedef struct Progress {

@@ -1029,10 +1029,14 @@ static int write_search_json(Search *s) {
     }
     cJSON_AddStringToObject(hv, "source", s->ref_source);
   }
+  return optim_write_json(root, out_path(s, "search.json"));
+}
+
+int optim_write_json(cJSON *root, const char *path) {
   char *text = cJSON_Print(root);
   cJSON_Delete(root);
   if (!text) return -1;
-  FILE *f = fopen(out_path(s, "search.json"), "w");
+  FILE *f = fopen(path, "w");
   int rc = -1;
   if (f) {
     fputs(text, f);

@@ -24,8 +24,7 @@
 
 #include "ensure.h"
 #include "optim.h"
-
-static char g_base[512]; /* the test's output folder (set once in main) */
+#include "optim_test_util.h"
 
 static OptimProblem *problem(const char *text) {
   char err[1024];
@@ -35,50 +34,6 @@ static OptimProblem *problem(const char *text) {
     exit(1);
   }
   return p;
-}
-
-static const char *dir(const char *name) {
-  static char buf[4][1024];
-  static int k = 0;
-  k = (k + 1) % 4;
-  snprintf(buf[k], sizeof buf[k], "%s/%s", g_base, name);
-  return buf[k];
-}
-
-static int run(OptimProblem *p, const OptimEvaluator *ev, const char *out, int jobs, int resume,
-               OptimRunSummary *s) {
-  OptimRunOptions o = optim_run_options_default();
-  o.out_dir = out;
-  o.jobs = jobs;
-  o.resume = resume;
-  char err[2048];
-  int rc = optim_run(p, ev, &o, s, err, sizeof err);
-  if (rc) fprintf(stderr, "optim_run: %s\n", err);
-  return rc;
-}
-
-static char *slurp(const char *path, size_t *len) {
-  FILE *f = fopen(path, "rb");
-  if (!f) return NULL;
-  fseek(f, 0, SEEK_END);
-  long n = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  char *b = malloc((size_t)n + 1);
-  if (b && fread(b, 1, (size_t)n, f) != (size_t)n) n = 0;
-  fclose(f);
-  if (b) b[n] = 0;
-  if (len) *len = (size_t)n;
-  return b;
-}
-
-static int same_file(const char *a, const char *b) {
-  size_t la, lb;
-  char *x = slurp(a, &la), *y = slurp(b, &lb);
-  int same = x && y && la == lb && memcmp(x, y, la) == 0;
-  if (!same) fprintf(stderr, "%s and %s differ\n", a, b);
-  free(x);
-  free(y);
-  return same;
 }
 
 /* the rows of a CSV file after its header, parsed as numbers in the first ncol columns */
@@ -329,22 +284,6 @@ static void test_faults(void) {
 
 /* ---- resume ---- */
 
-static long lines_of(const char *path) {
-  char *t = slurp(path, NULL);
-  long n = 0;
-  for (const char *p = t; p && *p; p++) n += *p == '\n';
-  free(t);
-  return n;
-}
-
-static int generation_of(const char *ckpt) {
-  char *t = slurp(ckpt, NULL);
-  const char *g = t ? strstr(t, "\"generation\":") : NULL;
-  int gen = g ? atoi(g + 13) : -1;
-  free(t);
-  return gen;
-}
-
 /* each evaluation index at most once in the journal: nothing was evaluated twice */
 static int journal_unique(const char *path, long *count) {
   FILE *f = fopen(path, "r");
@@ -380,30 +319,9 @@ static void test_resume(int kill_gen) {
   char ckpt[1100], journal[1100];
   snprintf(ckpt, sizeof ckpt, "%s/checkpoint.json", a);
   snprintf(journal, sizeof journal, "%s/evaluations.journal", a);
-  remove(ckpt);
-  remove(journal);
-  pid_t pid = fork();
-  if (pid == 0) {
-    OptimRunSummary s;
-    _exit(run(p, &ev, a, 2, 0, &s));
-  }
   /* kill it mid-generation: after generation 3 is checkpointed, with some of generation 4's
    * evaluations in the journal and not all */
-  long at = -1;
-  for (int t = 0; t < 20000; t++) {
-    long n = lines_of(journal);
-    int gen = generation_of(ckpt);
-    if (gen == kill_gen && n % 20 >= 5 && n % 20 <= 15 && n / 20 == gen + 1) {
-      kill(pid, SIGKILL);
-      at = n;
-      break;
-    }
-    struct timespec ts = {0, 500000};
-    nanosleep(&ts, NULL);
-  }
-  int st;
-  waitpid(pid, &st, 0);
-  ENSURE(at > 0 && WIFSIGNALED(st) && WTERMSIG(st) == SIGKILL);
+  ENSURE(kill_mid_generation(p, &ev, a, kill_gen, 20, 500) > 0);
   long before;
   ENSURE(journal_unique(journal, &before));
   fprintf(stderr, "resume: killed with %ld evaluations in the journal (checkpoint at generation %d)\n",
@@ -411,16 +329,7 @@ static void test_resume(int kill_gen) {
   OptimRunSummary sr, su;
   ENSURE(run(p, &ev, a, 2, 1, &sr) == 0);
   ENSURE(run(p, &ev, b, 1, 0, &su) == 0);
-  char pa[1100], pb[1100], ea[1100], eb[1100], ha[1100], hb[1100];
-  snprintf(pa, sizeof pa, "%s/pareto.csv", a);
-  snprintf(pb, sizeof pb, "%s/pareto.csv", b);
-  snprintf(ea, sizeof ea, "%s/evaluations.csv", a);
-  snprintf(eb, sizeof eb, "%s/evaluations.csv", b);
-  snprintf(ha, sizeof ha, "%s/history.csv", a);
-  snprintf(hb, sizeof hb, "%s/history.csv", b);
-  ENSURE(same_file(pa, pb));
-  ENSURE(same_file(ea, eb));
-  ENSURE(lines_of(ha) == lines_of(hb));
+  ENSURE(same_search(a, b));
   long after;
   ENSURE(journal_unique(journal, &after));
   /* the resumed run evaluated exactly what the killed one had not */

@@ -20,50 +20,7 @@
 
 #include "ensure.h"
 #include "optim.h"
-
-static char g_base[512];
-
-static const char *dir(const char *name) {
-  static char buf[4][1024];
-  static int k = 0;
-  k = (k + 1) % 4;
-  snprintf(buf[k], sizeof buf[k], "%s/%s", g_base, name);
-  return buf[k];
-}
-
-static char *read_all(const char *path) {
-  FILE *f = fopen(path, "rb");
-  if (!f) return NULL;
-  size_t cap = 4096, n = 0;
-  char *b = malloc(cap);
-  for (size_t got; b && (got = fread(b + n, 1, cap - n - 1, f)) > 0;) {
-    n += got;
-    if (cap - n < 2) {
-      char *nb = realloc(b, cap *= 2);
-      if (!nb) free(b);
-      b = nb;
-    }
-  }
-  fclose(f);
-  if (b) b[n] = 0;
-  return b;
-}
-
-static int files_equal(const char *a, const char *b) {
-  char *x = read_all(a), *y = read_all(b);
-  int eq = x && y && strcmp(x, y) == 0;
-  free(x);
-  free(y);
-  return eq;
-}
-
-static long count_lines(const char *path) {
-  char *t = read_all(path);
-  long n = 0;
-  for (const char *q = t; q && *q; q++) n += *q == '\n';
-  free(t);
-  return n;
-}
+#include "optim_test_util.h"
 
 /* a ZDT1 problem of population 20 whose map is out/m/map.csv (made here by optim_map) */
 static OptimProblem *seeded_problem(const char *mapdir, double share, long evals, int seeded) {
@@ -96,18 +53,6 @@ static void make_map(const char *mapdir) {
   ENSURE(optim_map(p, &ev, &mo, &ms, err, sizeof err) == 0);
   ENSURE(ms.points == 25 && ms.on_front == 5); /* the row x2 = 0 */
   optim_problem_free(p);
-}
-
-static int run(OptimProblem *p, const OptimEvaluator *ev, const char *out, int jobs, int resume,
-               OptimRunSummary *s) {
-  OptimRunOptions o = optim_run_options_default();
-  o.out_dir = out;
-  o.jobs = jobs;
-  o.resume = resume;
-  char err[2048];
-  int rc = optim_run(p, ev, &o, s, err, sizeof err);
-  if (rc) fprintf(stderr, "optim_run: %s\n", err);
-  return rc;
 }
 
 /* the designs of generation 0 of out/evaluations.csv: 20 rows of 30 values */
@@ -195,14 +140,6 @@ static int slow_zdt1(void *ctx, const double *x, double *f, double *g, char *out
   return inner->evaluate(inner->ctx, x, f, g, outcome, outcome_size, detail, detail_size);
 }
 
-static int checkpoint_generation(const char *ckpt) {
-  char *t = read_all(ckpt);
-  const char *g = t ? strstr(t, "\"generation\":") : NULL;
-  int gen = g ? atoi(g + 13) : -1;
-  free(t);
-  return gen;
-}
-
 /* kill_gen -1: killed in generation 0, before any checkpoint; 3: mid-generation 4 */
 static void resume_once(const char *mapdir, int kill_gen) {
   OptimProblem *p = seeded_problem(mapdir, 0.5, 200, 1);
@@ -211,45 +148,16 @@ static void resume_once(const char *mapdir, int kill_gen) {
   OptimEvaluator ev = zdt;
   ev.ctx = &zdt;
   ev.evaluate = slow_zdt1;
-  char a[1024], b[1024], ckpt[1100], journal[1100];
+  char a[1024], b[1024], journal[1100];
   snprintf(a, sizeof a, "%s", dir(kill_gen < 0 ? "seed_resume0_killed" : "seed_resume_killed"));
   snprintf(b, sizeof b, "%s", dir(kill_gen < 0 ? "seed_resume0_straight" : "seed_resume_straight"));
-  snprintf(ckpt, sizeof ckpt, "%s/checkpoint.json", a);
   snprintf(journal, sizeof journal, "%s/evaluations.journal", a);
-  remove(ckpt);
-  remove(journal);
-  pid_t pid = fork();
-  if (pid == 0) {
-    OptimRunSummary s;
-    _exit(run(p, &ev, a, 2, 0, &s));
-  }
-  long at = -1;
-  for (int t = 0; t < 40000; t++) {
-    long n = count_lines(journal);
-    int gen = checkpoint_generation(ckpt);
-    if (gen == kill_gen && n % 20 >= 5 && n % 20 <= 15 && n / 20 == gen + 1) {
-      kill(pid, SIGKILL);
-      at = n;
-      break;
-    }
-    struct timespec ts = {0, 300000};
-    nanosleep(&ts, NULL);
-  }
-  int st;
-  waitpid(pid, &st, 0);
-  ENSURE(at > 0 && WIFSIGNALED(st) && WTERMSIG(st) == SIGKILL);
-  long before = count_lines(journal);
+  ENSURE(kill_mid_generation(p, &ev, a, kill_gen, 20, 300) > 0);
+  long before = lines_of(journal);
   OptimRunSummary sr, su;
   ENSURE(run(p, &ev, a, 2, 1, &sr) == 0);
   ENSURE(run(p, &ev, b, 1, 0, &su) == 0);
-  const char *files[] = {"pareto.csv", "evaluations.csv", "history.csv"};
-  for (int k = 0; k < 3; k++) {
-    char fa[1100], fb[1100];
-    snprintf(fa, sizeof fa, "%s/%s", a, files[k]);
-    snprintf(fb, sizeof fb, "%s/%s", b, files[k]);
-    if (k < 2) ENSURE(files_equal(fa, fb));
-    else ENSURE(count_lines(fa) == count_lines(fb));
-  }
+  ENSURE(same_search(a, b));
   fprintf(stderr, "resume (killed %s): %ld in the journal, %ld evaluated after resuming, %ld "
           "straight\n", kill_gen < 0 ? "in generation 0" : "mid-generation 4", before,
           sr.evaluated, su.evaluated);
