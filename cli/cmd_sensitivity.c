@@ -15,7 +15,9 @@ void usage_sensitivity(FILE *f) {
   fputs("usage: roverlab sensitivity PROBLEM --design FILE:ROW --out F.csv [options]\n\n"
         "The sensitivity of each objective of PROBLEM (a name in assets/problems or a path) to\n"
         "each design variable at one design: the variable columns of data row ROW (from 1) of\n"
-        "FILE, a pareto.csv or evaluations.csv of the problem. A Latin hypercube of designs\n"
+        "FILE, a pareto.csv or evaluations.csv of the problem; and to each scenario parameter\n"
+        "the problem lists in \"scenario_parameters\", one variable param@case per case that\n"
+        "has it, at the case's value. A Latin hypercube of designs\n"
         "within +-STEP of each variable's range around it (within the bounds) is evaluated,\n"
         "and each objective fitted by least squares as f0 + sum g_i (x_i - x0_i). F.csv has a\n"
         "row per objective and variable: objective, variable, gradient (g_i), elasticity\n"
@@ -34,18 +36,6 @@ void usage_sensitivity(FILE *f) {
         "  --quiet            print only errors\n\n"
         "exit codes: 0 success, 1 failed run or output error, 2 bad usage or bad input.\n",
         f);
-}
-
-static int flag_whole(const char *flag, const char *text, double lo, double hi, double *out) {
-  char *end = NULL;
-  double v = strtod(text, &end);
-  if (end == text || *end || !isfinite(v) || v != floor(v) || v < lo || v > hi) {
-    fprintf(stderr, "roverlab sensitivity: %s \"%s\": expected a whole number from %.0f to %.0f\n",
-            flag, text, lo, hi);
-    return -1;
-  }
-  *out = v;
-  return 0;
 }
 
 /* ---- the design from a CSV row ----------------------------------------------------------- */
@@ -215,52 +205,26 @@ static void on_progress(void *user, long done, long total) {
 }
 
 int cmd_sensitivity(int argc, char **argv) {
-  const char *problem = NULL, *out = NULL, *design = NULL, *assets_flag = NULL;
+  const char *problem = NULL, *out = NULL, *design = NULL, *assets_flag = NULL, *step_text = NULL;
   double jobs = -1, samples = 0, seed = -1, step = 0.05;
   int quiet = 0;
-  for (int i = 0; i < argc; i++) {
-    const char *a = argv[i];
-    const char *val = (i + 1 < argc) ? argv[i + 1] : NULL;
-    int takes = strcmp(a, "--out") == 0 || strcmp(a, "--jobs") == 0 ||
-                strcmp(a, "--assets") == 0 || strcmp(a, "--design") == 0 ||
-                strcmp(a, "--samples") == 0 || strcmp(a, "--seed") == 0 ||
-                strcmp(a, "--step") == 0;
-    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-      usage_sensitivity(stdout);
-      return 0;
-    }
-    if (takes && !val) {
-      fprintf(stderr, "roverlab sensitivity: %s needs a value\n", a);
-      return EXIT_BAD_INPUT;
-    }
-    if (strcmp(a, "--out") == 0) out = argv[++i];
-    else if (strcmp(a, "--assets") == 0) assets_flag = argv[++i];
-    else if (strcmp(a, "--design") == 0) design = argv[++i];
-    else if (strcmp(a, "--jobs") == 0) {
-      if (flag_whole(a, argv[++i], 1, 1024, &jobs)) return EXIT_BAD_INPUT;
-    } else if (strcmp(a, "--samples") == 0) {
-      if (flag_whole(a, argv[++i], 2, 100000, &samples)) return EXIT_BAD_INPUT;
-    } else if (strcmp(a, "--seed") == 0) {
-      if (flag_whole(a, argv[++i], 0, 9007199254740992.0, &seed)) return EXIT_BAD_INPUT;
-    } else if (strcmp(a, "--step") == 0) {
-      char *end = NULL;
-      const char *s = argv[++i];
-      step = strtod(s, &end);
-      if (end == s || *end || !(step > 0 && step <= 1)) {
-        fprintf(stderr, "roverlab sensitivity: --step \"%s\": expected a number above 0 and at "
-                "most 1 (a fraction of each variable's range)\n", s);
-        return EXIT_BAD_INPUT;
-      }
-    } else if (strcmp(a, "--quiet") == 0) {
-      quiet = 1;
-    } else if (a[0] == '-') {
-      fprintf(stderr, "roverlab sensitivity: unknown option \"%s\" (see roverlab sensitivity "
-              "--help)\n", a);
-      return EXIT_BAD_INPUT;
-    } else if (!problem) {
-      problem = a;
-    } else {
-      fprintf(stderr, "roverlab sensitivity: a second problem \"%s\": expected one\n", a);
+  const CliFlag flags[] = {{"--out", CLI_FLAG_TEXT, 0, 0, &out},
+                           {"--assets", CLI_FLAG_TEXT, 0, 0, &assets_flag},
+                           {"--design", CLI_FLAG_TEXT, 0, 0, &design},
+                           {"--jobs", CLI_FLAG_WHOLE, 1, 1024, &jobs},
+                           {"--samples", CLI_FLAG_WHOLE, 2, 100000, &samples},
+                           {"--seed", CLI_FLAG_WHOLE, 0, 9007199254740992.0, &seed},
+                           {"--step", CLI_FLAG_TEXT, 0, 0, &step_text},
+                           {"--quiet", CLI_FLAG_SWITCH, 0, 0, &quiet}};
+  int pr = cli_parse_problem_flags("sensitivity", argc, argv, flags,
+                                   (int)(sizeof flags / sizeof flags[0]), usage_sensitivity, &problem);
+  if (pr) return pr > 0 ? 0 : EXIT_BAD_INPUT;
+  if (step_text) {
+    char *end = NULL;
+    step = strtod(step_text, &end);
+    if (end == step_text || *end || !(step > 0 && step <= 1)) {
+      fprintf(stderr, "roverlab sensitivity: --step \"%s\": expected a number above 0 and at "
+              "most 1 (a fraction of each variable's range)\n", step_text);
       return EXIT_BAD_INPUT;
     }
   }
@@ -303,14 +267,34 @@ int cmd_sensitivity(int argc, char **argv) {
     fprintf(stderr, "roverlab sensitivity: %s\n", err);
     return EXIT_BAD_INPUT;
   }
-  if (samples > 0 && samples < p->nvar + 1) {
-    fprintf(stderr, "roverlab sensitivity: --samples %.0f: expected at least the number of "
-            "variables + 1 (%d)\n", samples, p->nvar + 1);
+  double *x0 = malloc(sizeof(double) * (size_t)p->nvar);
+  if (!x0 || read_design(p, dfile, row, x0)) {
+    free(x0);
     optim_problem_free(p);
     return EXIT_BAD_INPUT;
   }
-  double *x0 = malloc(sizeof(double) * (size_t)p->nvar);
-  if (!x0 || read_design(p, dfile, row, x0)) {
+  /* the problem's scenario parameters join the design's variables, at each case's value */
+  if (p->nspar > 0 && !p->benchmark[0]) {
+    double *base = NULL;
+    int nvar0 = p->nvar;
+    int added = optim_rover_scenario_variables(p, assets, cli_plugin_builtin(), &base, err,
+                                               sizeof err);
+    double *grown = added >= 0 ? realloc(x0, sizeof(double) * (size_t)p->nvar) : NULL;
+    if (!grown) {
+      fprintf(stderr, "roverlab sensitivity: %s\n", added < 0 ? err : "out of memory");
+      free(base);
+      free(x0);
+      optim_problem_free(p);
+      return EXIT_BAD_INPUT;
+    }
+    x0 = grown;
+    memcpy(x0 + nvar0, base, sizeof(double) * (size_t)added);
+    free(base);
+  }
+  if (samples > 0 && samples < p->nvar + 1) {
+    fprintf(stderr, "roverlab sensitivity: --samples %.0f: expected at least the number of "
+            "variables + 1 (%d%s)\n", samples, p->nvar + 1,
+            p->nspar ? ", the scenario parameters counted" : "");
     free(x0);
     optim_problem_free(p);
     return EXIT_BAD_INPUT;

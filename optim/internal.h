@@ -45,15 +45,35 @@ typedef struct OptimSortWork {
   int *order;     /* cap */
   int *front;     /* cap */
   double *dist;   /* cap */
+  double *key;    /* 5 * cap: the two-objective sort's records and fronts */
 } OptimSortWork;
 
 int optim_sort_work_init(OptimSortWork *w, int cap);
 void optim_sort_work_free(OptimSortWork *w);
 
 /* fast non-dominated sort under constrained domination (Deb 2002, section III-A): rank[i] =
- * 0 for the first front, 1 for the next... Returns the number of fronts. */
+ * 0 for the first front, 1 for the next... Returns the number of fronts. With two objectives
+ * (and no NaN) it sorts by f1 and places each design, in that order, in the first front none
+ * of whose members dominates it, found by bisection on the fronts' smallest f2: O(n log n)
+ * rather than O(n^2), the same ranks (Jensen 2003, "Reducing the run-time complexity of
+ * multiobjective EAs: the NSGA-II and other algorithms", IEEE TEC 7(5)). */
 int optim_nondominated_sort(OptimSortWork *w, int n, int m, const double *f, const double *viol,
                             int *rank);
+/* the same by comparing every pair (the general case), for tests */
+int optim_nondominated_sort_pairs(OptimSortWork *w, int n, int m, const double *f,
+                                  const double *viol, int *rank);
+
+/* the values under which alpha-domination (Ikeda, Kita and Kobayashi 2001, "Failure of
+ * Pareto-based MOEAs: does non-dominated really mean near to optimal?", CEC) is Pareto
+ * dominance: each objective normalised by the range of the feasible designs among the n, then
+ * h_j = n_j + alpha * (the sum of the other normalised objectives). Under h, a design a
+ * dominates b also when b is better in one objective but gains there less than alpha times
+ * what it loses in another (in normalised units): such a trade-off counts for nothing. Pareto
+ * dominance implies alpha-dominance, so a set that is non-dominated under h is non-dominated
+ * under f. Infeasible designs (viol > 0) keep their values; alpha = 0 copies f. m >= 1, n * m
+ * values in h. */
+void optim_alpha_values(int n, int m, const double *f, const double *viol, double alpha,
+                        double *h);
 
 /* crowding distance (Deb 2002, section III-B) of the k designs idx[] (one front): the sum
  * over objectives of the normalised gap between a design's neighbours; the extremes get
@@ -91,6 +111,15 @@ void optim_sbx(OptimRng *rng, int n, const double *lo, const double *hi, double 
  * engineering design", the bounded form of Deb's NSGA-II code), per variable with prob */
 void optim_mutate(OptimRng *rng, int n, const double *lo, const double *hi, double prob,
                   double eta, double *x);
+
+/* the variation of choice variables, categorical rather than ordinal: of variables i with
+ * nvalues[i] > 0 (the others are left as they are), children c1, c2 of parents p1, p2 get, with
+ * probability `cross` for the pair, each variable swapped between them with probability 1/2
+ * (uniform crossover), else the parents' values; then each child's value, with probability
+ * `mutate`, is replaced by one of the other nvalues[i] - 1 values, uniformly. Values are the
+ * indices 0..nvalues[i] - 1; no value between two parents' is ever made up. */
+void optim_vary_choices(OptimRng *rng, int n, const int *nvalues, double cross, double mutate,
+                        const double *p1, const double *p2, double *c1, double *c2);
 
 /* ---- evaluation ------------------------------------------------------------------------- */
 
@@ -142,6 +171,10 @@ int optim_mpi_evaluate(int size, int nvar, int nobj, int ncon, int n, const doub
 /* writes v as printf's "%.12g" does (at most 40 bytes, no NUL), without its multi-precision
  * arithmetic; returns the length */
 size_t optim_format_g12(char *b, double v);
+
+/* writes root as indented JSON and a newline to path, then frees root; 0, or -1 when the text
+ * cannot be made or the file written */
+int optim_write_json(cJSON *root, const char *path);
 
 /* checks f and g of a successful evaluation: a NaN or infinity turns it into OPTIM_NONFINITE */
 void optim_eval_check(OptimEval *e, int nobj, int ncon);

@@ -13,9 +13,10 @@
 
 static const char *const k_top_keys[] = {"name", "description", "benchmark", "rover", "variables",
                                          "objectives", "constraints", "cases", "algorithm",
-                                         "map", "seed", NULL};
-static const char *const k_var_keys[] = {"name", "type", "min", "max", "values", "description",
-                                         NULL};
+                                         "map", "seed", "scenario_parameters", NULL};
+static const char *const k_spar_keys[] = {"name", "min", "max", "description", NULL};
+static const char *const k_var_keys[] = {"name", "type", "min", "max", "values", "choice",
+                                         "description", NULL};
 static const char *const k_obj_keys[] = {"metric", "name", "sense", "aggregate", "q", "good",
                                          "bad", "description", NULL};
 static const char *const k_con_keys[] = {"metric", "name", "op", "value", "aggregate", "outcome",
@@ -24,7 +25,8 @@ static const char *const k_case_keys[] = {"name", "scenario", "variant", "durati
                                           "goal_m", "soil", "model", "set", NULL};
 static const char *const k_alg_keys[] = {"method", "population", "evaluations", "seed",
                                          "crossover_prob", "eta_c", "mutation_prob", "eta_m",
-                                         "time_limit_s", "reference_point", "truncation", NULL};
+                                         "time_limit_s", "reference_point", "truncation",
+                                         "alpha_domination", NULL};
 
 /* a name usable as a CSV column and a parameter: a letter or '_', then letters, digits, '_' */
 static int valid_name(const char *s) {
@@ -125,6 +127,34 @@ static int parse_variables(SimJsonCtx *c, const cJSON *arr, OptimProblem *p) {
         read_word(c, it, "type", path, 0, OPTIM_CONTINUOUS, k_types, &type))
       return -1;
     v->type = (OptimVarType)type;
+    /* "choice": [...] is a choice with these values */
+    const cJSON *values = cJSON_GetObjectItemCaseSensitive(it, "values");
+    const cJSON *choice = cJSON_GetObjectItemCaseSensitive(it, "choice");
+    const char *vkey = "values";
+    if (choice) {
+      char pk[96];
+      if (cJSON_GetObjectItemCaseSensitive(it, "type") && v->type != OPTIM_CHOICE)
+        return sim_json_fail(c, sim_json_path_key(pk, sizeof pk, path, "type"),
+                             "value \"%s\" with \"choice\": expected no type, or \"choice\"",
+                             k_types[v->type]);
+      if (values)
+        return sim_json_fail(c, path, "both \"choice\" and \"values\": expected one of them "
+                             "(\"choice\": [...] stands for \"type\": \"choice\", \"values\": [...])");
+      v->type = OPTIM_CHOICE;
+      values = choice;
+      vkey = "choice";
+    }
+    v->values_key = vkey;
+    /* a soil or a rover family is chosen among names: the evaluator applies them itself */
+    if ((strcmp(v->name, "soil") == 0 || strcmp(v->name, "rover") == 0) && v->type != OPTIM_CHOICE) {
+      char pk[96];
+      return sim_json_fail(c, sim_json_path_key(pk, sizeof pk, path, "name"),
+                           "value \"%s\" on a %s variable: expected a choice of %s, e.g. "
+                           "\"choice\": [%s]", v->name, k_types[v->type],
+                           v->name[0] == 's' ? "soils" : "rover families",
+                           v->name[0] == 's' ? "\"lete_sand\", \"mars_simulant\""
+                                             : "\"exomars\", \"rocker_bogie\"");
+    }
     for (int k = 0; k < i; k++)
       if (strcmp(p->vars[k].name, v->name) == 0) {
         char pk[96];
@@ -132,13 +162,12 @@ static int parse_variables(SimJsonCtx *c, const cJSON *arr, OptimProblem *p) {
                              "value \"%s\": expected a name no other variable has ($.variables[%d])",
                              v->name, k);
       }
-    const cJSON *values = cJSON_GetObjectItemCaseSensitive(it, "values");
     if (v->type == OPTIM_CHOICE) {
       char pv[96];
-      sim_json_path_key(pv, sizeof pv, path, "values");
+      sim_json_path_key(pv, sizeof pv, path, vkey);
       if (cJSON_GetObjectItemCaseSensitive(it, "min") || cJSON_GetObjectItemCaseSensitive(it, "max"))
-        return sim_json_fail(c, path, "a choice with min or max: expected only \"values\" (the "
-                             "choice ranges over its values)");
+        return sim_json_fail(c, path, "a choice with min or max: expected only \"%s\" (the "
+                             "choice ranges over its values)", vkey);
       if (!values) return sim_json_fail(c, pv, "missing required field: expected an array of the "
                                         "choice's values (names or numbers)");
       if (sim_json_expect_array(c, values, pv)) return -1;
@@ -501,6 +530,49 @@ static int parse_seed(SimJsonCtx *c, const cJSON *seed, OptimProblem *p) {
   return 0;
 }
 
+/* "scenario_parameters": [{"name", "min", "max"}]: scenario parameters the sensitivity varies
+ * around each case's value; without bounds the scenario file's */
+static int parse_scenario_parameters(SimJsonCtx *c, const cJSON *arr, OptimProblem *p) {
+  const char *path0 = "$.scenario_parameters";
+  if (sim_json_expect_array(c, arr, path0)) return -1;
+  int n = cJSON_GetArraySize(arr);
+  p->spar = calloc((size_t)(n ? n : 1), sizeof *p->spar);
+  if (!p->spar) return sim_json_fail(c, path0, "out of memory");
+  int i = 0;
+  for (const cJSON *it = arr->child; it; it = it->next, i++) {
+    char path[64], pk[96];
+    sim_json_path_index(path, sizeof path, path0, i);
+    OptimScenarioParam *sp = &p->spar[i];
+    if (sim_json_check_keys(c, it, path, k_spar_keys) ||
+        read_name(c, it, "name", path, 1, NULL, sp->name))
+      return -1;
+    p->nspar = i + 1;
+    for (int k = 0; k < i; k++)
+      if (strcmp(p->spar[k].name, sp->name) == 0)
+        return sim_json_fail(c, sim_json_path_key(pk, sizeof pk, path, "name"), "value \"%s\": "
+                             "expected a parameter not listed before (%s[%d])", sp->name, path0, k);
+    for (int v = 0; v < p->nvar; v++)
+      if (strcmp(p->vars[v].name, sp->name) == 0)
+        return sim_json_fail(c, sim_json_path_key(pk, sizeof pk, path, "name"), "value \"%s\": "
+                             "a design variable ($.variables[%d]): expected a scenario parameter",
+                             sp->name, v);
+    const cJSON *mn = cJSON_GetObjectItemCaseSensitive(it, "min");
+    const cJSON *mx = cJSON_GetObjectItemCaseSensitive(it, "max");
+    if (!mn != !mx)
+      return sim_json_fail(c, path, "%s without %s: expected both, or neither (the scenario "
+                           "file's bounds)", mn ? "min" : "max", mn ? "max" : "min");
+    if (mn) {
+      if (sim_json_value(c, NULL, it, "min", path, 1, 0, SIM_ANY, NULL, &sp->min) ||
+          sim_json_value(c, NULL, it, "max", path, 1, 0, SIM_ANY, NULL, &sp->max))
+        return -1;
+      if (!(sp->min < sp->max))
+        return sim_json_fail(c, path, "min %.9g, max %.9g: expected min < max", sp->min, sp->max);
+      sp->has_bounds = 1;
+    }
+  }
+  return 0;
+}
+
 static int parse_algorithm(SimJsonCtx *c, const cJSON *alg, OptimProblem *p) {
   OptimAlgorithm *a = &p->alg;
   double pop = 100, evals = 10000, seed = 1;
@@ -509,6 +581,7 @@ static int parse_algorithm(SimJsonCtx *c, const cJSON *alg, OptimProblem *p) {
   a->eta_c = 20;
   a->mutation_prob = 1.0 / p->nvar;
   a->eta_m = 20;
+  a->alpha = 0.05;
   if (alg) {
     const char *path = "$.algorithm";
     if (sim_json_check_keys(c, alg, path, k_alg_keys) ||
@@ -522,8 +595,12 @@ static int parse_algorithm(SimJsonCtx *c, const cJSON *alg, OptimProblem *p) {
         sim_json_value(c, NULL, alg, "eta_c", path, 0, 20, SIM_NONNEG, NULL, &a->eta_c) ||
         sim_json_value(c, NULL, alg, "mutation_prob", path, 0, 1.0 / p->nvar, SIM_UNIT, NULL, &a->mutation_prob) ||
         sim_json_value(c, NULL, alg, "eta_m", path, 0, 20, SIM_NONNEG, NULL, &a->eta_m) ||
-        sim_json_value(c, NULL, alg, "time_limit_s", path, 0, 0, SIM_POSITIVE, "s", &a->time_limit_s))
+        sim_json_value(c, NULL, alg, "time_limit_s", path, 0, 0, SIM_POSITIVE, "s", &a->time_limit_s) ||
+        sim_json_value(c, NULL, alg, "alpha_domination", path, 0, 0.05, SIM_UNIT, NULL, &a->alpha))
       return -1;
+    if (!(a->alpha < 1))
+      return sim_json_fail(c, "$.algorithm.alpha_domination", "value %g: expected a number in "
+                           "[0, 1) (0: Pareto dominance)", a->alpha);
     if ((long)pop % 2)
       return sim_json_fail(c, "$.algorithm.population", "value %.0f: expected an even number "
                            "(children come in pairs)", pop);
@@ -634,7 +711,8 @@ static OptimProblem *parse_root(SimJsonCtx *c, cJSON *root, const char *file) {
     int which;
     if (read_word(c, root, "benchmark", "$", 1, 0, optim_benchmark_names(), &which)) goto fail;
     snprintf(p->benchmark, sizeof p->benchmark, "%s", optim_benchmark_names()[which]);
-    static const char *const rover_only[] = {"rover", "variables", "constraints", "cases", NULL};
+    static const char *const rover_only[] = {"rover", "variables", "constraints", "cases",
+                                             "scenario_parameters", NULL};
     for (int k = 0; rover_only[k]; k++)
       if (cJSON_GetObjectItemCaseSensitive(root, rover_only[k])) {
         char pk[64];
@@ -651,12 +729,23 @@ static OptimProblem *parse_root(SimJsonCtx *c, cJSON *root, const char *file) {
     if (objs && benchmark_objectives(c, objs, p)) goto fail;
   } else {
     const cJSON *rover = cJSON_GetObjectItemCaseSensitive(root, "rover");
-    if (!rover) {
+    /* a variable may choose the rover: then the member is optional, its first value the
+     * baseline */
+    int rover_chosen = 0;
+    const cJSON *vars = cJSON_GetObjectItemCaseSensitive(root, "variables");
+    for (const cJSON *it = cJSON_IsArray(vars) ? vars->child : NULL; it; it = it->next) {
+      const cJSON *nm = cJSON_GetObjectItemCaseSensitive(it, "name");
+      if (cJSON_IsString(nm) && strcmp(nm->valuestring, "rover") == 0) rover_chosen = 1;
+    }
+    if (!rover && !rover_chosen) {
       sim_json_fail(c, "$.rover", "missing required field: expected a rover (a name in "
-                    "assets/rovers or a path), or a \"benchmark\"");
+                    "assets/rovers or a path), a variable \"rover\" that chooses it, or a "
+                    "\"benchmark\"");
       goto fail;
     }
-    if (cJSON_IsString(rover)) {
+    if (!rover) {
+      /* set from the variable below */
+    } else if (cJSON_IsString(rover)) {
       if (sim_json_string(c, root, "rover", "$", 1, NULL, p->rover, sizeof p->rover)) goto fail;
     } else if (!cJSON_IsObject(rover)) {
       char d[96];
@@ -664,7 +753,7 @@ static OptimProblem *parse_root(SimJsonCtx *c, cJSON *root, const char *file) {
       sim_json_fail(c, "$.rover", "value %s: expected a rover name, a path or an object", d);
       goto fail;
     }
-    p->rover_json = cJSON_Duplicate(rover, 1);
+    if (rover) p->rover_json = cJSON_Duplicate(rover, 1);
     static const char *const required[] = {"variables", "objectives", "cases", NULL};
     for (int k = 0; required[k]; k++)
       if (!cJSON_GetObjectItemCaseSensitive(root, required[k])) {
@@ -680,6 +769,30 @@ static OptimProblem *parse_root(SimJsonCtx *c, cJSON *root, const char *file) {
       goto fail;
     const cJSON *cons = cJSON_GetObjectItemCaseSensitive(root, "constraints");
     if (cons && parse_constraints(c, cons, p)) goto fail;
+    const cJSON *spar = cJSON_GetObjectItemCaseSensitive(root, "scenario_parameters");
+    if (spar && parse_scenario_parameters(c, spar, p)) goto fail;
+    for (int i = 0; i < p->nvar; i++) {
+      const OptimVariable *v = &p->vars[i];
+      if (strcmp(v->name, "rover") != 0) continue;
+      if (!rover) {
+        snprintf(p->rover, sizeof p->rover, "%s", v->values[0]);
+        break;
+      }
+      /* the rover member names the baseline: one of the choice's values */
+      int k = 0;
+      while (k < v->nvalues && strcmp(v->values[k], p->rover) != 0) k++;
+      if (k == v->nvalues) {
+        char list[1024];
+        size_t n = 0;
+        list[0] = 0;
+        for (int j = 0; j < v->nvalues && n < sizeof list; j++)
+          n += (size_t)snprintf(list + n, sizeof list - n, "%s\"%s\"", j ? ", " : "", v->values[j]);
+        sim_json_fail(c, "$.rover", "value %s%s%s while $.variables[%d] chooses the rover: "
+                      "expected one of its values (%s), or no rover member", p->rover[0] ? "\"" : "",
+                      p->rover[0] ? p->rover : "an object", p->rover[0] ? "\"" : "", i, list);
+        goto fail;
+      }
+    }
   }
   const cJSON *map = cJSON_GetObjectItemCaseSensitive(root, "map");
   if (map && p->nvar < 2) {
@@ -731,6 +844,7 @@ void optim_problem_free(OptimProblem *p) {
   free(p->alg.reference);
   free(p->seed_x);
   cJSON_Delete(p->rover_json);
+  free(p->spar);
   free(p);
 }
 

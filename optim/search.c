@@ -35,10 +35,15 @@ typedef struct Search {
   const OptimRunOptions *opt;
   int nvar, nobj, ncon, msel, npop;
   double *lo, *hi;
+  int *nvalues; /* nvar: a choice's number of values, 0 for other variables */
+  int nchoice;  /* choice variables */
   OptimRng rng;
   Pop pop, kids, all; /* all = pop followed by kids (2 npop) */
   int *rank;  /* 2 npop: ranks in parents + children */
-  int *prank; /* npop: ranks of the population (the same as in the union it survived from) */
+  int *prank; /* npop: ranks of the population by its own sort (selection_sort_values) */
+  char *pareto; /* npop: 1 for the designs of the population's Pareto front */
+  double *hs;   /* 2 npop * msel: the values the sorts compare (selection_sort_values) */
+  double alpha; /* alpha-domination in the sorts, 0 for Pareto dominance */
   double *crowd;
   int *order, *chosen;
   OptimSortWork sw;
@@ -506,9 +511,27 @@ static void crowd_pop(Search *s, Pop *q) {
   }
 }
 
-/* ranks of the population by its own sort (the initial one, a resumed one) */
+/* the values the selection's sorts compare for the n designs of q: alpha-domination with two
+ * objectives (optim_alpha_values; the normalisation is q's own), the selection values as they
+ * are otherwise */
+static const double *sort_values(Search *s, const Pop *q) {
+  if (!(s->alpha > 0)) return q->fs;
+  optim_alpha_values(q->n, s->msel, q->fs, q->viol, s->alpha, s->hs);
+  return s->hs;
+}
+
+/* ranks of the population by its own sort, and its Pareto front. After each survival, on the
+ * initial population and on a resumed one alike, so a resumed search ranks as the
+ * uninterrupted one does */
 static void rank_pop(Search *s) {
-  optim_nondominated_sort(&s->sw, s->pop.n, s->msel, s->pop.fs, s->pop.viol, s->prank);
+  int *pr = s->rank; /* free between survivals */
+  optim_nondominated_sort(&s->sw, s->pop.n, s->msel, s->pop.fs, s->pop.viol, pr);
+  for (int i = 0; i < s->pop.n; i++) s->pareto[i] = pr[i] == 0;
+  if (s->alpha > 0)
+    optim_nondominated_sort(&s->sw, s->pop.n, s->msel, sort_values(s, &s->pop), s->pop.viol,
+                            s->prank);
+  else
+    memcpy(s->prank, pr, sizeof(int) * (size_t)s->pop.n);
 }
 
 /* binary tournament (Deb 2002, section III-C, as in Deb's NSGA-II code): constrained
@@ -561,6 +584,11 @@ static void make_children(Search *s) {
       optim_mutate(&s->rng, s->nvar, s->lo, s->hi, a->mutation_prob, a->eta_m, c2);
       round_design(s, c1);
       round_design(s, c2);
+      /* choices are categories: their values come from the parents or a mutation, whole */
+      if (s->nchoice)
+        optim_vary_choices(&s->rng, s->nvar, s->nvalues, a->crossover_prob, a->mutation_prob,
+                           q->x + (size_t)p1 * (size_t)s->nvar, q->x + (size_t)p2 * (size_t)s->nvar,
+                           c1, c2);
       if (attempt >= 10 || (!is_duplicate(s, k) && !is_duplicate(s, k + 1))) break;
     }
   }
@@ -590,7 +618,7 @@ static int survive(Search *s) {
     pop_copy(s, &s->pop, i, all, i);
     pop_copy(s, &s->kids, i, all, s->npop + i);
   }
-  int nf = optim_nondominated_sort(&s->sw, n2, s->msel, all->fs, all->viol, s->rank);
+  int nf = optim_nondominated_sort(&s->sw, n2, s->msel, sort_values(s, all), all->viol, s->rank);
   int kept = 0, r = 0;
   /* whole fronts while they fit */
   for (; r < nf; r++) {
@@ -634,12 +662,8 @@ static int survive(Search *s) {
       if (rc) return -1;
     }
   }
-  /* every front before the last is kept whole, so each survivor's rank among the survivors
-   * is its rank in the union */
-  for (int t = 0; t < s->npop; t++) {
-    pop_copy(s, all, s->chosen[t], &s->pop, t);
-    s->prank[t] = s->rank[s->chosen[t]];
-  }
+  for (int t = 0; t < s->npop; t++) pop_copy(s, all, s->chosen[t], &s->pop, t);
+  rank_pop(s);
   return 0;
 }
 
@@ -689,7 +713,7 @@ static double pop_hypervolume(Search *s, int *front_size, double *feasible) {
   int k = 0, nfeas = 0;
   *front_size = 0;
   for (int i = 0; i < q->n; i++) {
-    if (s->prank[i] == 0) (*front_size)++;
+    if (s->pareto[i]) (*front_size)++;
     if (q->viol[i] > 0) continue;
     nfeas++;
     if (!pts) continue;
@@ -749,6 +773,7 @@ static uint64_t problem_signature(const OptimProblem *p) {
   h = fnv(h, &a->mutation_prob, sizeof(double));
   h = fnv(h, &a->eta_m, sizeof(double));
   h = fnv(h, &a->truncation, sizeof a->truncation);
+  h = fnv(h, &a->alpha, sizeof(double));
   /* a seeded search: the seeded designs (a search without seeding keeps its signature) */
   if (p->nseed > 0) h = fnv(h, p->seed_x, sizeof(double) * (size_t)p->nseed * (size_t)p->nvar);
   return h;
@@ -1004,10 +1029,14 @@ static int write_search_json(Search *s) {
     }
     cJSON_AddStringToObject(hv, "source", s->ref_source);
   }
+  return optim_write_json(root, out_path(s, "search.json"));
+}
+
+int optim_write_json(cJSON *root, const char *path) {
   char *text = cJSON_Print(root);
   cJSON_Delete(root);
   if (!text) return -1;
-  FILE *f = fopen(out_path(s, "search.json"), "w");
+  FILE *f = fopen(path, "w");
   int rc = -1;
   if (f) {
     fputs(text, f);
@@ -1050,7 +1079,7 @@ static int write_pareto(Search *s, int *front_size) {
   if (!rows) return -1;
   int k = 0;
   for (int i = 0; i < q->n; i++)
-    if (s->prank[i] == 0) rows[k++] = (ParetoRow){s, i};
+    if (s->pareto[i]) rows[k++] = (ParetoRow){s, i};
   qsort(rows, (size_t)k, sizeof *rows, pareto_cmp);
   FILE *f = fopen(out_path(s, "pareto.csv"), "w");
   if (!f) {
@@ -1099,8 +1128,11 @@ static void search_free(Search *s) {
   pop_free(&s->all);
   free(s->lo);
   free(s->hi);
+  free(s->nvalues);
   free(s->rank);
   free(s->prank);
+  free(s->pareto);
+  free(s->hs);
   free(s->crowd);
   free(s->order);
   free(s->chosen);
@@ -1127,8 +1159,11 @@ static int search_alloc(Search *s) {
   int n = s->npop, n2 = 2 * n;
   s->lo = malloc(sizeof(double) * (size_t)s->nvar);
   s->hi = malloc(sizeof(double) * (size_t)s->nvar);
+  s->nvalues = calloc((size_t)s->nvar, sizeof(int));
   s->rank = malloc(sizeof(int) * (size_t)n2);
   s->prank = malloc(sizeof(int) * (size_t)n);
+  s->pareto = malloc((size_t)n);
+  s->hs = malloc(sizeof(double) * (size_t)n2 * (size_t)s->msel);
   s->crowd = malloc(sizeof(double) * (size_t)n2);
   s->order = malloc(sizeof(int) * (size_t)n2);
   s->chosen = malloc(sizeof(int) * (size_t)n2);
@@ -1142,7 +1177,7 @@ static int search_alloc(Search *s) {
   s->rowcap = 48 * (size_t)(s->nvar + s->nobj + s->ncon + 4) + (size_t)s->nvar * OPTIM_NAME_MAX +
               2 * (OPTIM_DETAIL_MAX + OPTIM_OUTCOME_MAX + 240) + 64;
   s->rowbuf = malloc(s->rowcap);
-  if (!s->lo || !s->hi || !s->rank || !s->prank || !s->crowd || !s->order || !s->chosen || !s->ref ||
+  if (!s->lo || !s->hi || !s->nvalues || !s->rank || !s->prank || !s->pareto || !s->hs || !s->crowd || !s->order || !s->chosen || !s->ref ||
       !s->ref_fs || !s->entry_of || !s->rowbuf || !s->todo || !s->todo_x || !s->todo_out)
     return -1;
   double *fg = malloc(sizeof(double) * (size_t)n * (size_t)(s->nobj + s->ncon));
@@ -1161,6 +1196,10 @@ static int search_alloc(Search *s) {
   for (int i = 0; i < s->nvar; i++) {
     s->lo[i] = s->p->vars[i].min;
     s->hi[i] = s->p->vars[i].max;
+    if (s->p->vars[i].type == OPTIM_CHOICE) {
+      s->nvalues[i] = s->p->vars[i].nvalues;
+      s->nchoice++;
+    }
   }
   /* NSGA-III's directions: the most divisions whose count fits the population */
   if (s->msel >= 3) {
@@ -1270,6 +1309,8 @@ int optim_run(const OptimProblem *p, const OptimEvaluator *ev, const OptimRunOpt
   s.ncon = p->ncon;
   s.msel = p->alg.method == OPTIM_MINMAX ? 1 : p->nobj;
   s.npop = p->alg.population;
+  /* with two objectives; NSGA-III normalises by its own extreme points */
+  s.alpha = (s.msel == 2) ? p->alg.alpha : 0;
   s.ref_source = "initial population";
   s.t0 = now_s();
   s.cpu0 = cpu_now_s();

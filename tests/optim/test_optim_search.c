@@ -1,5 +1,6 @@
 /* test_optim_search.c - whole searches through the library:
  *   zdt1      ZDT1 at a small budget clears a hypervolume threshold
+ *   zdt2      ZDT2 keeps its front's spread on a seed where Pareto ranking loses it
  *   tnk       the constrained benchmark's front is feasible and lies on the constraint
  *   dtlz2     three objectives: the front reaches the unit sphere
  *   minmax    the min-max compromise of TNK sits at the front's corner f1 = f2
@@ -23,8 +24,7 @@
 
 #include "ensure.h"
 #include "optim.h"
-
-static char g_base[512]; /* the test's output folder (set once in main) */
+#include "optim_test_util.h"
 
 static OptimProblem *problem(const char *text) {
   char err[1024];
@@ -34,50 +34,6 @@ static OptimProblem *problem(const char *text) {
     exit(1);
   }
   return p;
-}
-
-static const char *dir(const char *name) {
-  static char buf[4][1024];
-  static int k = 0;
-  k = (k + 1) % 4;
-  snprintf(buf[k], sizeof buf[k], "%s/%s", g_base, name);
-  return buf[k];
-}
-
-static int run(OptimProblem *p, const OptimEvaluator *ev, const char *out, int jobs, int resume,
-               OptimRunSummary *s) {
-  OptimRunOptions o = optim_run_options_default();
-  o.out_dir = out;
-  o.jobs = jobs;
-  o.resume = resume;
-  char err[2048];
-  int rc = optim_run(p, ev, &o, s, err, sizeof err);
-  if (rc) fprintf(stderr, "optim_run: %s\n", err);
-  return rc;
-}
-
-static char *slurp(const char *path, size_t *len) {
-  FILE *f = fopen(path, "rb");
-  if (!f) return NULL;
-  fseek(f, 0, SEEK_END);
-  long n = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  char *b = malloc((size_t)n + 1);
-  if (b && fread(b, 1, (size_t)n, f) != (size_t)n) n = 0;
-  fclose(f);
-  if (b) b[n] = 0;
-  if (len) *len = (size_t)n;
-  return b;
-}
-
-static int same_file(const char *a, const char *b) {
-  size_t la, lb;
-  char *x = slurp(a, &la), *y = slurp(b, &lb);
-  int same = x && y && la == lb && memcmp(x, y, la) == 0;
-  if (!same) fprintf(stderr, "%s and %s differ\n", a, b);
-  free(x);
-  free(y);
-  return same;
 }
 
 /* the rows of a CSV file after its header, parsed as numbers in the first ncol columns */
@@ -117,6 +73,36 @@ static void test_zdt1(void) {
   fprintf(stderr, "zdt1: hypervolume %.4f after %ld evaluations\n", s.hypervolume, s.evaluations);
   ENSURE(s.hypervolume > 0.4);
   ENSURE(s.evaluations == 5000 && s.generations == 50);
+  optim_problem_free(p);
+}
+
+/* ZDT2 at the benchmark's settings (population 100, 10,000 evaluations) on seed 13. While g is
+ * large its front is nearly flat in f2, so designs with x1 near 0 are beaten by hardly anything
+ * and Pareto ranking lets them take the population: on this seed it ends with x1 < 0.49 and
+ * HV/HV* 0.447 ("alpha_domination": 0). Ranked by alpha-domination it keeps the whole front:
+ * 0.939 here, 0.908-0.955 over seeds 1-31. The threshold 0.85 (HV* = 0.543333) leaves room for
+ * any seed and fails a search whose front stops short of f1 = 1 (all of f1 > 0.7 lost costs
+ * more than 0.15). */
+static void test_zdt2(void) {
+  OptimProblem *p = problem("{\"benchmark\": \"zdt2\", \"algorithm\": {\"population\": 100, "
+                            "\"evaluations\": 10000, \"seed\": 13}}");
+  OptimEvaluator ev;
+  ENSURE(optim_benchmark_evaluator(p, &ev) == 0);
+  OptimRunSummary s;
+  ENSURE(run(p, &ev, dir("zdt2"), 0, 0, &s) == 0);
+  double r = s.hypervolume / 0.543333;
+  fprintf(stderr, "zdt2: HV/HV* %.4f after %ld evaluations\n", r, s.evaluations);
+  ENSURE(r > 0.85);
+  /* the front reaches both ends */
+  double rows[100 * 32];
+  int n = read_rows(dir("zdt2/pareto.csv"), 32, rows, 100);
+  double lo = 1, hi = 0;
+  for (int i = 0; i < n; i++) {
+    lo = fmin(lo, rows[(size_t)i * 32 + 30]);
+    hi = fmax(hi, rows[(size_t)i * 32 + 30]);
+  }
+  fprintf(stderr, "zdt2: %d designs, f1 from %.3f to %.3f\n", n, lo, hi);
+  ENSURE(n >= 50 && lo < 0.02 && hi > 0.95);
   optim_problem_free(p);
 }
 
@@ -298,22 +284,6 @@ static void test_faults(void) {
 
 /* ---- resume ---- */
 
-static long lines_of(const char *path) {
-  char *t = slurp(path, NULL);
-  long n = 0;
-  for (const char *p = t; p && *p; p++) n += *p == '\n';
-  free(t);
-  return n;
-}
-
-static int generation_of(const char *ckpt) {
-  char *t = slurp(ckpt, NULL);
-  const char *g = t ? strstr(t, "\"generation\":") : NULL;
-  int gen = g ? atoi(g + 13) : -1;
-  free(t);
-  return gen;
-}
-
 /* each evaluation index at most once in the journal: nothing was evaluated twice */
 static int journal_unique(const char *path, long *count) {
   FILE *f = fopen(path, "r");
@@ -349,30 +319,9 @@ static void test_resume(int kill_gen) {
   char ckpt[1100], journal[1100];
   snprintf(ckpt, sizeof ckpt, "%s/checkpoint.json", a);
   snprintf(journal, sizeof journal, "%s/evaluations.journal", a);
-  remove(ckpt);
-  remove(journal);
-  pid_t pid = fork();
-  if (pid == 0) {
-    OptimRunSummary s;
-    _exit(run(p, &ev, a, 2, 0, &s));
-  }
   /* kill it mid-generation: after generation 3 is checkpointed, with some of generation 4's
    * evaluations in the journal and not all */
-  long at = -1;
-  for (int t = 0; t < 20000; t++) {
-    long n = lines_of(journal);
-    int gen = generation_of(ckpt);
-    if (gen == kill_gen && n % 20 >= 5 && n % 20 <= 15 && n / 20 == gen + 1) {
-      kill(pid, SIGKILL);
-      at = n;
-      break;
-    }
-    struct timespec ts = {0, 500000};
-    nanosleep(&ts, NULL);
-  }
-  int st;
-  waitpid(pid, &st, 0);
-  ENSURE(at > 0 && WIFSIGNALED(st) && WTERMSIG(st) == SIGKILL);
+  ENSURE(kill_mid_generation(p, &ev, a, kill_gen, 20, 500) > 0);
   long before;
   ENSURE(journal_unique(journal, &before));
   fprintf(stderr, "resume: killed with %ld evaluations in the journal (checkpoint at generation %d)\n",
@@ -380,16 +329,7 @@ static void test_resume(int kill_gen) {
   OptimRunSummary sr, su;
   ENSURE(run(p, &ev, a, 2, 1, &sr) == 0);
   ENSURE(run(p, &ev, b, 1, 0, &su) == 0);
-  char pa[1100], pb[1100], ea[1100], eb[1100], ha[1100], hb[1100];
-  snprintf(pa, sizeof pa, "%s/pareto.csv", a);
-  snprintf(pb, sizeof pb, "%s/pareto.csv", b);
-  snprintf(ea, sizeof ea, "%s/evaluations.csv", a);
-  snprintf(eb, sizeof eb, "%s/evaluations.csv", b);
-  snprintf(ha, sizeof ha, "%s/history.csv", a);
-  snprintf(hb, sizeof hb, "%s/history.csv", b);
-  ENSURE(same_file(pa, pb));
-  ENSURE(same_file(ea, eb));
-  ENSURE(lines_of(ha) == lines_of(hb));
+  ENSURE(same_search(a, b));
   long after;
   ENSURE(journal_unique(journal, &after));
   /* the resumed run evaluated exactly what the killed one had not */
@@ -431,13 +371,14 @@ static void test_stop(void) {
 
 int main(int argc, char **argv) {
   if (argc < 3) {
-    fprintf(stderr, "usage: test_optim_search OUTDIR zdt1|tnk|dtlz2|minmax|faults|resume|resume0|stop\n");
+    fprintf(stderr, "usage: test_optim_search OUTDIR zdt1|zdt2|tnk|dtlz2|minmax|faults|resume|resume0|stop\n");
     return 2;
   }
   snprintf(g_base, sizeof g_base, "%s", argv[1]);
   mkdir(g_base, 0777);
   const char *t = argv[2];
   if (strcmp(t, "zdt1") == 0) test_zdt1();
+  else if (strcmp(t, "zdt2") == 0) test_zdt2();
   else if (strcmp(t, "tnk") == 0) test_tnk();
   else if (strcmp(t, "dtlz2") == 0) test_dtlz2();
   else if (strcmp(t, "minmax") == 0) test_minmax();

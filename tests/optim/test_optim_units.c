@@ -87,6 +87,37 @@ static void test_sort(void) {
   ENSURE(isinf(d[0]) && isinf(d[3]));
   ENSURE_NEAR(d[1], 1.25, 1e-12);
   ENSURE_NEAR(d[2], 1.25, 1e-12);
+  /* the same ranks by the pairwise sort (the two-objective path is the default one) */
+  ENSURE(optim_nondominated_sort_pairs(&w, 9, 2, f, v, rank) == 5);
+  for (int i = 0; i < 9; i++) ENSURE(rank[i] == want[i]);
+  optim_sort_work_free(&w);
+}
+
+/* the two-objective sort against the pairwise one on random sets: values on a coarse grid, so
+ * equal f1, equal f2 and equal designs are common; a third infeasible, their violations from a
+ * few values (and infinity, a failed evaluation), so fronts of equal violation occur; sizes 1
+ * to 200. Any difference in a rank fails */
+static void test_sort_two(void) {
+  OptimSortWork w;
+  ENSURE(optim_sort_work_init(&w, 200) == 0);
+  OptimRng rng;
+  optim_rng_seed(&rng, 11);
+  double f[400], v[200];
+  int ra[200], rb[200], bad = 0;
+  for (int trial = 0; trial < 2000; trial++) {
+    int n = 1 + optim_rng_below(&rng, 200), grid = 2 + optim_rng_below(&rng, 30);
+    for (int i = 0; i < n; i++) {
+      f[2 * i] = optim_rng_below(&rng, grid) * 0.5;
+      f[2 * i + 1] = optim_rng_below(&rng, grid) * 0.5 - 3;
+      int c = optim_rng_below(&rng, 9);
+      v[i] = c < 6 ? (c == 5 ? -0.0 : 0.0) : c == 6 ? 0.25 : c == 7 ? 1.5 : INFINITY;
+    }
+    int na = optim_nondominated_sort(&w, n, 2, f, v, ra);
+    int nb = optim_nondominated_sort_pairs(&w, n, 2, f, v, rb);
+    if (na != nb || memcmp(ra, rb, sizeof(int) * (size_t)n) != 0) bad++;
+  }
+  if (bad) fprintf(stderr, "two-objective sort: %d of 2000 sets differ from the pairwise sort\n", bad);
+  ENSURE(bad == 0);
   optim_sort_work_free(&w);
 }
 
@@ -228,14 +259,110 @@ static void test_format(void) {
   ENSURE(bad == 0);
 }
 
+/* alpha-domination with alpha 0.25: (0, 1) and (1, 0) span both ranges, so the values are
+ * normalised by 1. Against (0.5, 0.5), the Pareto-incomparable (0.4, 0.55) gains 0.1 in f1 for
+ * a loss of 0.05 in f2, more than 0.25 x 0.1: still incomparable; (0.45, 0.501) gains 0.05 for
+ * a loss of 0.001, less than 0.25 x 0.05: it dominates */
+static void test_alpha(void) {
+  double f[] = {0, 1, 1, 0, 0.5, 0.5, 0.4, 0.55, 0.45, 0.501, 0.2, 9};
+  double v[] = {0, 0, 0, 0, 0, 1}; /* the last one infeasible: outside the normalisation */
+  double h[12];
+  optim_alpha_values(6, 2, f, v, 0.25, h);
+  /* h = n + 0.25 x the other */
+  ENSURE_NEAR(h[0], 0.25, 1e-12);
+  ENSURE_NEAR(h[1], 1.0, 1e-12);
+  ENSURE_NEAR(h[4], 0.625, 1e-12);
+  ENSURE(h[10] == 0.2 && h[11] == 9); /* infeasible: as it was */
+  ENSURE(optim_dominates(2, f + 4, 0, f + 6, 0) == 0);
+  ENSURE(optim_dominates(2, h + 4, 0, h + 6, 0) == 0);
+  ENSURE(optim_dominates(2, f + 8, 0, f + 4, 0) == 0);  /* Pareto: incomparable */
+  ENSURE(optim_dominates(2, h + 8, 0, h + 4, 0) == 1);  /* alpha: the poor trade-off loses */
+  /* a Pareto-dominated design stays dominated */
+  double g[] = {0, 0, 1, 1, 0.5, 0.6};
+  double hg[6], vg[3] = {0, 0, 0};
+  optim_alpha_values(3, 2, g, vg, 0.25, hg);
+  ENSURE(optim_dominates(2, hg, 0, hg + 4, 0) == 1);
+  ENSURE(optim_dominates(2, hg + 4, 0, hg + 2, 0) == 1);
+  /* alpha 0: the values as they are */
+  optim_alpha_values(6, 2, f, v, 0, h);
+  ENSURE(memcmp(h, f, sizeof h) == 0);
+}
+
+/* choices vary as categories: 0 and 3 of four values crossed with no mutation give children
+ * holding 0 or 3 only (never 1 or 2, which blending and rounding would make), each child one
+ * parent's value per variable, both swaps seen; with mutation 1 every child's value changes,
+ * to each of the other three values about a third of the time (12,000 draws: 4,000 +- 300 is
+ * over 5 standard deviations of the binomial's 52); non-choice variables are left alone */
+static void test_choices(void) {
+  OptimRng rng;
+  optim_rng_seed(&rng, 5);
+  int nv[3] = {4, 0, 4};
+  double p1[3] = {0, 0.25, 3}, p2[3] = {3, 0.75, 0};
+  int swapped = 0, kept = 0;
+  for (int t = 0; t < 2000; t++) {
+    double c1[3] = {9, 9, 9}, c2[3] = {9, 9, 9};
+    optim_vary_choices(&rng, 3, nv, 1.0, 0.0, p1, p2, c1, c2);
+    ENSURE(c1[1] == 9 && c2[1] == 9);
+    for (int i = 0; i < 3; i += 2) {
+      ENSURE((c1[i] == p1[i] && c2[i] == p2[i]) || (c1[i] == p2[i] && c2[i] == p1[i]));
+      if (c1[i] == p2[i]) swapped++;
+      else kept++;
+    }
+  }
+  ENSURE(swapped > 1800 && kept > 1800);
+  /* no crossover: the parents' values */
+  double c1[3], c2[3];
+  optim_vary_choices(&rng, 3, nv, 0.0, 0.0, p1, p2, c1, c2);
+  ENSURE(c1[0] == 0 && c2[0] == 3 && c1[2] == 3 && c2[2] == 0);
+  int count[4] = {0};
+  for (int t = 0; t < 6000; t++) {
+    double a[3], b[3];
+    optim_vary_choices(&rng, 3, nv, 0.0, 1.0, p1, p1, a, b);
+    ENSURE(a[0] != 0 && b[0] != 0 && a[0] == floor(a[0]) && a[0] >= 1 && a[0] <= 3);
+    count[(int)a[0]]++;
+    count[(int)b[0]]++;
+  }
+  for (int k = 1; k < 4; k++) {
+    if (abs(count[k] - 4000) > 300) fprintf(stderr, "mutation to %d: %d of 12000\n", k, count[k]);
+    ENSURE(abs(count[k] - 4000) <= 300);
+  }
+}
+
+/* the "choice" form of a choice variable, and a problem whose variable chooses the rover */
+static void test_choice_form(void) {
+  const char *text =
+      "{\"cases\": [{\"scenario\": \"flat_soft\"}],"
+      " \"variables\": [{\"name\": \"rover\", \"choice\": [\"rocker_bogie\", \"exomars\"]},"
+      "   {\"name\": \"soil\", \"choice\": [\"lete_sand\", \"mars_simulant\", \"dry_sand\"]},"
+      "   {\"name\": \"wheel_radius\", \"min\": 0.1, \"max\": 0.2}],"
+      " \"objectives\": [{\"metric\": \"mass_kg\", \"sense\": \"min\"}]}";
+  char err[1024];
+  OptimProblem *p = optim_problem_parse("c.json", text, strlen(text), err, sizeof err);
+  if (!p) fprintf(stderr, "%s\n", err);
+  ENSURE(p != NULL);
+  if (!p) return;
+  ENSURE(p->vars[0].type == OPTIM_CHOICE && p->vars[0].nvalues == 2 && p->vars[0].max == 1);
+  ENSURE(strcmp(p->vars[0].values_key, "choice") == 0);
+  ENSURE(p->vars[1].type == OPTIM_CHOICE && p->vars[1].nvalues == 3 && p->vars[1].max == 2);
+  ENSURE(strcmp(p->rover, "rocker_bogie") == 0); /* the baseline: the first family */
+  char b[64];
+  optim_variable_text(&p->vars[1], 2, b, sizeof b);
+  ENSURE(strcmp(b, "dry_sand") == 0);
+  optim_problem_free(p);
+}
+
 int main(void) {
   test_format();
+  test_alpha();
   test_hypervolume();
   test_domination();
   test_sort();
+  test_sort_two();
   test_operators();
   test_rng();
   test_das_dennis();
   test_problem();
+  test_choices();
+  test_choice_form();
   return ENSURE_DONE();
 }
