@@ -783,21 +783,20 @@ int optim_rover_scenario_variables(OptimProblem *p, const char *assets_dir,
       found[i] = 1;
       double value = NAN, lo = sp->min, hi = sp->max, flo = 0, fhi = 0;
       int bounded = 0;
-      int fr = scenario_file_param(sc.scenario->file, sp->name, &value, &bounded, &flo, &fhi);
+      int fr = scenario_file_param(sim_scenario_file(sc.scenario), sp->name, &value, &bounded, &flo, &fhi);
       for (int t = 0; t < novr; t++)
         if (strcmp(ovr[t].name, sp->name) == 0) {
           value = ovr[t].value;
           fr = 0;
         }
-      for (int a = 0; oc->variant > 0 && a < sc.scenario->nvar_axis; a++)
-        if (strcmp(sc.scenario->var_axis[a].name, sp->name) == 0) fr = 2;
+      if (oc->variant > 0 && sim_scenario_varies(sc.scenario, sp->name)) fr = 2;
       if (fr) {
         fail(err, err_size, "%s: $.scenario_parameters[%d].name: value \"%s\": %s in case %s "
              "(%s): expected a parameter of the scenario's \"parameters\" block that its "
              "variant does not vary", p->file, i, sp->name,
              fr == 2 ? "varied by the variant" : fr < 0 ? "the scenario file cannot be read"
                                                          : "a derived parameter",
-             oc->name, sc.scenario->file);
+             oc->name, sim_scenario_file(sc.scenario));
         sim_case_free(&sc);
         goto done;
       }
@@ -805,7 +804,7 @@ int optim_rover_scenario_variables(OptimProblem *p, const char *assets_dir,
         if (!bounded) {
           fail(err, err_size, "%s: $.scenario_parameters[%d]: \"%s\" without min and max, and "
                "the scenario file %s gives none: expected min and max", p->file, i, sp->name,
-               sc.scenario->file);
+               sim_scenario_file(sc.scenario));
           sim_case_free(&sc);
           goto done;
         }

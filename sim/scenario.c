@@ -606,6 +606,12 @@ int sim_scenario_rigid_grid(const SimScenario *s) { return s->soil_implicit; }
 int sim_scenario_has_stones(const SimScenario *s) { return s->has_stones; }
 int sim_scenario_variant(const SimScenario *s) { return s->variant; }
 int sim_scenario_variation_axes(const SimScenario *s) { return s->nvar_axis; }
+const char *sim_scenario_file(const SimScenario *s) { return s->file; }
+int sim_scenario_varies(const SimScenario *s, const char *name) {
+  for (int a = 0; a < s->nvar_axis; a++)
+    if (strcmp(s->var_axis[a].name, name) == 0) return 1;
+  return 0;
+}
 
 /* the field a key names, its name in files, and the least it may be (open or closed) */
 static double *key_field(SimScenario *s, SimScenarioKey key, const char **name) {

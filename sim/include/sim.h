@@ -188,6 +188,10 @@ int sim_scenario_rigid_grid(const SimScenario *s);
 int sim_scenario_has_stones(const SimScenario *s);
 int sim_scenario_variant(const SimScenario *s);
 int sim_scenario_variation_axes(const SimScenario *s);
+/* the file the scenario was read from */
+const char *sim_scenario_file(const SimScenario *s);
+/* 1 when one of the scenario's variation axes varies `name` (a parameter, soil or gravity) */
+int sim_scenario_varies(const SimScenario *s, const char *name);
 
 /* the numbers a caller may read and change */
 typedef enum SimScenarioKey {
