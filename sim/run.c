@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include "run_internal.h"
+#include "soil_contact.h"
 #include "vec3.h"
 
 /* the low quantile of the stability measures reported beside their minimum */
@@ -57,18 +58,10 @@ SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOp
     }
     if (sc->dt_s > dt_max) run->dt = sc->dt_s / ceil(sc->dt_s / dt_max);
   }
-  dInitODE2(0);
-  dAllocateODEDataForThread(dAllocateMaskAll);
-  /* QuickStep draws on a process-wide random state: reset it so that every run is the same */
-  dRandSetSeed(0);
-  run->world = dWorldCreate();
+  /* the random state is reset too: every run is the same */
+  run->world = sim_ode_world_create(sc->solver_iterations);
   run->contact_group = dJointGroupCreate(0);
   sim_run_set_gravity(run, sc->gravity);
-  dWorldSetQuickStepNumIterations(run->world, sc->solver_iterations);
-  dWorldSetERP(run->world, 0.2);
-  dWorldSetCFM(run->world, 1e-9);
-  dWorldSetContactSurfaceLayer(run->world, 1e-4);
-  dWorldSetAutoDisableFlag(run->world, 0);
   if (sim_run_build_soil(run, err, err_size)) {
     sim_run_free(run); /* what sim_run_build_soil made so far, and the world */
     return NULL;

@@ -37,11 +37,10 @@ static void soil_contacts(SimRun *run) {
     double ax[3];
     sim_run_hinge_axis(run, rv->wheel[w].joint, ax);
     TerraWheelIn *in = &run->win[w];
-    sim_soil_contact_wheel_state(run->body[rv->wheel[w].body], ax, in);
-    terra_wheel_soil(run->hf, &run->soils->table, in, &run->wst[w], &run->wout[w]);
-    run->wjoint[w] = sim_soil_contact_apply(run->world, run->contact_group,
-                                            run->body[rv->wheel[w].body], &run->wout[w], run->dt,
-                                            in->gravity_m_s2, &run->wfb[w]);
+    run->wjoint[w] = sim_soil_contact_step(run->world, run->contact_group,
+                                           run->body[rv->wheel[w].body], ax, run->hf,
+                                           &run->soils->table, in, &run->wst[w], &run->wout[w],
+                                           run->dt, &run->wfb[w]);
   }
   run->soil_wall_s += sim_run_now_s() - t0;
 }

@@ -84,3 +84,26 @@ void sim_soil_contact_force(const TerraWheelOut *out, dJointID joint, const dJoi
   if (joint)
     for (int k = 0; k < 3; k++) f[k] += fb->f1[k];
 }
+
+dJointID sim_soil_contact_step(dWorldID world, dJointGroupID group, dBodyID body,
+                               const double axle[3], const TerraHeightfield *hf,
+                               const TerraSoilTable *table, TerraWheelIn *in,
+                               TerraWheelState *st, TerraWheelOut *out, double step_s,
+                               dJointFeedback *fb) {
+  sim_soil_contact_wheel_state(body, axle, in);
+  terra_wheel_soil(hf, table, in, st, out);
+  return sim_soil_contact_apply(world, group, body, out, step_s, in->gravity_m_s2, fb);
+}
+
+dWorldID sim_ode_world_create(int quickstep_iterations) {
+  dInitODE2(0);
+  dAllocateODEDataForThread(dAllocateMaskAll);
+  dRandSetSeed(0);
+  dWorldID world = dWorldCreate();
+  dWorldSetQuickStepNumIterations(world, quickstep_iterations);
+  dWorldSetERP(world, 0.2);
+  dWorldSetCFM(world, 1e-9);
+  dWorldSetContactSurfaceLayer(world, 1e-4);
+  dWorldSetAutoDisableFlag(world, 0);
+  return world;
+}

@@ -17,6 +17,21 @@ dJointID sim_soil_contact_apply(dWorldID world, dJointGroupID group, dBodyID bod
                                 const TerraWheelOut *out, double step_s, double gravity,
                                 dJointFeedback *fb);
 
+/* one wheel's soil contact for the coming step, as the rover run and the wheel test bed take
+ * it: the wheel's state from its body and world axle, terra's slice forces on the grid, and
+ * those applied to the body (sim_soil_contact_apply). Returns the shear joint, or 0. */
+dJointID sim_soil_contact_step(dWorldID world, dJointGroupID group, dBodyID body,
+                               const double axle[3], const TerraHeightfield *hf,
+                               const TerraSoilTable *table, TerraWheelIn *in,
+                               TerraWheelState *st, TerraWheelOut *out, double step_s,
+                               dJointFeedback *fb);
+
+/* an ODE world as every simulation here sets it up: ODE initialised for this thread, its
+ * random state reset (QuickStep reorders its rows with it), the joint error reduction 0.2, a
+ * constraint force mixing of 1e-9 on the joints, a contact surface layer of 0.1 mm, no
+ * auto-disabling, QuickStep's iteration count (for the iterative solver) */
+dWorldID sim_ode_world_create(int quickstep_iterations);
+
 /* the force the soil put on the wheel in the last step, world [N], from the explicit part and
  * the joint's feedback (joint 0: explicit part only) */
 void sim_soil_contact_force(const TerraWheelOut *out, dJointID joint, const dJointFeedback *fb,

@@ -141,14 +141,9 @@ int sim_wheelbed_run(const SimWheelBedSpec *sp, const SimSoilSet *soils, double 
     snprintf(err, err_size, "wheel test bed: %s", herr);
     return -1;
   }
-  dInitODE2(0);
-  dAllocateODEDataForThread(dAllocateMaskAll);
-  dRandSetSeed(0);
-  dWorldID world = dWorldCreate();
+  dWorldID world = sim_ode_world_create(40);
   dJointGroupID group = dJointGroupCreate(0);
   dWorldSetGravity(world, 0, 0, -sp->gravity_m_s2);
-  dWorldSetQuickStepNumIterations(world, 40);
-  dWorldSetAutoDisableFlag(world, 0);
   /* wheel 20 % and carriage 80 % of the load's mass; a kinematic trolley tows the carriage */
   double mtot = sp->load_N / sp->gravity_m_s2, r = sp->radius_m;
   double z0 = r - 0.001;
@@ -200,10 +195,8 @@ int sim_wheelbed_run(const SimWheelBedSpec *sp, const SimSoilSet *soils, double 
   int rc = 0;
   for (long i = 0; i < steps; i++) {
     dJointGroupEmpty(group);
-    sim_soil_contact_wheel_state(wheel, axle, &in);
-    terra_wheel_soil(hf, &soils->table, &in, &st, &wo);
-    dJointID sj =
-        sim_soil_contact_apply(world, group, wheel, &wo, sp->dt_s, sp->gravity_m_s2, &sfb);
+    dJointID sj = sim_soil_contact_step(world, group, wheel, axle, hf, &soils->table, &in, &st,
+                                        &wo, sp->dt_s, &sfb);
     dWorldQuickStep(world, sp->dt_s);
     terra_wheel_deform(hf, &soils->table, &in, &st, &wo);
     const dReal *p = dBodyGetPosition(wheel);
