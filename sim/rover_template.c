@@ -935,16 +935,20 @@ static int build_rover(Build *b, const SimOverride *ovr, int novr) {
   for (int i = 0; i < n; i++) b->v[i] = sim_params_value_at(r->params, i);
   /* fixed point: part masses depend on total_mass through link loads and motor sizing */
   double m_guess = 100.0; /* kg, any positive start: the iteration converges from it */
+  double gap = 0;          /* the last pass's change of the total [kg] */
   for (int it = 0; it < 50; it++) {
     b->pass = it;
     if (build_pass(b, m_guess)) return -1;
     r->mass_iterations = it + 1;
-    if (fabs(r->mass_kg - m_guess) <= 1e-9 * r->mass_kg) break;
+    gap = fabs(r->mass_kg - m_guess);
+    if (gap <= 1e-9 * r->mass_kg) break;
     m_guess = r->mass_kg;
   }
   for (int i = 0; i < n; i++) sim_params_set_value_at(r->params, i, b->v[i]);
-  if (fabs(r->mass_kg - m_guess) > 1e-6 * r->mass_kg)
-    return sim_json_fail_as(&b->c, SIM_ENOCONVERGE, "$", "the mass model does not converge (total_mass %g vs %g kg after 50 passes): expected part masses that grow slower than the total", r->mass_kg, m_guess);
+  /* the last pass's change, not the guess it ends on (that equals the total after the last
+   * pass whatever happened) */
+  if (!(gap <= 1e-6 * r->mass_kg))
+    return sim_json_fail_as(&b->c, SIM_ENOCONVERGE, "$", "the mass model does not converge (total_mass %g kg, changed by %g kg in the 50th pass): expected part masses that grow slower than the total", r->mass_kg, gap);
   if (t->fail_stage == FAIL_POST) return deferred(b);
   /* magnitudes a rigid-body solver can carry: finite, and within a planetary rover's range */
   if (!(r->mass_kg < 1e6))

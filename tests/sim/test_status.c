@@ -1,7 +1,10 @@
 /* test_status.c - the loaders' status codes beside their messages: a case that loads is
  * SIM_OK, a bad value SIM_EBADINPUT, a file that cannot be opened SIM_EIO; the forms that
  * return a status give the messages of the plain loaders. */
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "ensure.h"
 #include "sim.h"
@@ -55,6 +58,36 @@ int main(void) {
   SimSoilSetRequest req = {.assets_dir = ROVERLAB_ASSETS_BUILD, .soil = "no_such_soil"};
   ENSURE(sim_soil_set_load_status(NULL, &req, &st, err, sizeof err) == NULL);
   ENSURE(st == SIM_EBADINPUT);
+
+  /* a mass model whose parts swing with the total (a payload of 220 (1 + 0.9 sin(total_mass))
+   * kg): a bounded map far from contracting, that never settles, SIM_ENOCONVERGE */
+  FILE *f = fopen(rover, "rb");
+  static char text[1 << 20];
+  size_t len = f ? fread(text, 1, sizeof text - 1, f) : 0;
+  if (f) fclose(f);
+  text[len] = 0;
+  const char *from = "\"mass\": \"payload_mass\"";
+  char *at = strstr(text, from);
+  ENSURE(at != NULL);
+  if (at) {
+    char runaway[sizeof text];
+    snprintf(runaway, sizeof runaway, "%.*s\"mass\": \"payload_mass*(1 + 0.9*sin(total_mass))\"%s",
+             (int)(at - text), text, at + strlen(from));
+    char path[] = "/tmp/roverlab_status_XXXXXX";
+    int fd = mkstemp(path);
+    FILE *o = fd >= 0 ? fdopen(fd, "w") : NULL;
+    ENSURE(o != NULL);
+    if (o) {
+      fputs(runaway, o);
+      fclose(o);
+      SimRover *rr = sim_rover_load_status(path, NULL, 0, &st, err, sizeof err);
+      printf("swinging mass model: status %s: %s\n", sim_status_name(st), err);
+      ENSURE(rr == NULL && st == SIM_ENOCONVERGE);
+      ENSURE(strstr(err, "does not converge") != NULL);
+      sim_rover_free(rr);
+      remove(path);
+    }
+  }
 
   ENSURE(strcmp(sim_status_name(SIM_OK), "ok") == 0);
   ENSURE(strcmp(sim_status_name(SIM_ENOCONVERGE), "no convergence") == 0);
