@@ -443,3 +443,10 @@ add_test(NAME cli_sim_duration_bound COMMAND ${ROVERLAB_CLI_EXPECT} 2
 add_test(NAME cli_sim_dt_bound COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "time step 0.01 s" "expected at most 0.005319 s" "1e+05 N/m, 1.2 sqrt(m/k)"
   -- sim flat_hard --dt 0.01 --out ${CMAKE_BINARY_DIR}/cli_out/dt)
+# the solver: a scenario's unknown one named at its JSON path, the flag's named with the flag
+add_test(NAME cli_scenario_bad_solver COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "scenario_bad_solver.json: $.solver:" "\"exact\"" "expected direct or iterative"
+  -- sim ${ROVERLAB_CLI_BAD}/scenario_bad_solver.json ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/bad_solver)
+add_test(NAME cli_sim_bad_solver_flag COMMAND ${ROVERLAB_CLI_EXPECT} 2
+  "--solver \"quick\"" "expected direct or iterative"
+  -- sim flat_hard --solver quick --out ${CMAKE_BINARY_DIR}/cli_out/bad_solver_flag)
