@@ -43,6 +43,19 @@ static int find(const SimParams *p, const char *name) {
   return -1;
 }
 
+/* the entry an expression names, or -1 with the name kept in p->unknown and err saying which
+ * expression named it */
+static int find_named(SimParams *p, const char *name, const char *where, const char *expr_text,
+                      char *err, size_t err_size) {
+  int j = find(p, name);
+  if (j < 0) {
+    snprintf(p->unknown, sizeof p->unknown, "%s", name);
+    snprintf(err, err_size, "%s: \"%s\": unknown name '%s' (expected a parameter or derived name)",
+             where, expr_text, name);
+  }
+  return j;
+}
+
 static int valid_name(const char *s) {
   if (!s[0] || strlen(s) >= SIM_NAME_MAX) return 0;
   if (!((s[0] >= 'a' && s[0] <= 'z') || (s[0] >= 'A' && s[0] <= 'Z') || s[0] == '_')) return 0;
@@ -284,14 +297,8 @@ static int eval_with(SimParams *p, void *f, const char *what, const char *where,
     return -1;
   }
   for (int k = 0; k < count; k++) {
-    int j = find(p, names[k]);
-    if (j < 0) {
-      snprintf(p->unknown, sizeof p->unknown, "%s", names[k]);
-      snprintf(err, err_size,
-               "%s: \"%s\": unknown name '%s' (expected a parameter or derived name)", where,
-               expr_text, names[k]);
-      return -1;
-    }
+    int j = find_named(p, names[k], where, expr_text, err, err_size);
+    if (j < 0) return -1;
     if (p->e[j].resolved != 2 && resolve_one(p, j, depth, err, err_size)) return -1;
     p->e[j].used = 1;
     vals[k] = p->e[j].value;
@@ -366,14 +373,8 @@ static int bind(SimParams *p, void *f, const char *where, const char *expr_text,
     return -1;
   }
   for (int k = 0; k < count; k++) {
-    int j = find(p, names[k]);
-    if (j < 0) {
-      snprintf(p->unknown, sizeof p->unknown, "%s", names[k]);
-      snprintf(err, err_size,
-               "%s: \"%s\": unknown name '%s' (expected a parameter or derived name)", where,
-               expr_text, names[k]);
-      return -1;
-    }
+    int j = find_named(p, names[k], where, expr_text, err, err_size);
+    if (j < 0) return -1;
     p->e[j].used = 1;
     out->var[k] = j;
   }
