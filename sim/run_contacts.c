@@ -104,8 +104,8 @@ static void stone_near(void *data, dGeomID a, dGeomID b) {
   }
 }
 
-/* a wheel on the rigid relief of the grid: per lateral slice the rim point that sinks deepest
- * into the ground (the lower arc sampled every RIM_STEP_DEG), as one contact along the
+/* a wheel on the rigid relief of the grid: at each of its two rim edges the point that sinks
+ * deepest into the ground (the lower arc sampled every RIM_STEP_DEG), as one contact along the
  * ground's normal there. ODE's own heightfield collider costs ~100x more (it builds and sorts
  * two planes per cell under the wheel) for what, at a wheel's scale of a smooth relief, is
  * the same contact. Cells of soft soil are left to terra. */
