@@ -748,22 +748,71 @@ static uint64_t fnv(uint64_t h, const void *data, size_t n) {
   return h;
 }
 
+/* a string with its terminating NUL, so that consecutive strings cannot run together */
+static uint64_t fnv_text(uint64_t h, const char *text) { return fnv(h, text, strlen(text) + 1); }
+
+/* a JSON value as its unformatted text (the member order as written); a NULL value hashes as
+ * the empty string */
+static uint64_t fnv_json(uint64_t h, const cJSON *json) {
+  char *text = json ? cJSON_PrintUnformatted(json) : NULL;
+  h = fnv_text(h, text ? text : "");
+  cJSON_free(text);
+  return h;
+}
+
+/* a variable: name, type, bounds, and a choice's values in their order */
+static uint64_t signature_variable(uint64_t h, const OptimVariable *v) {
+  h = fnv(h, v->name, strlen(v->name));
+  h = fnv(h, &v->type, sizeof v->type);
+  h = fnv(h, &v->min, sizeof(double));
+  h = fnv(h, &v->max, sizeof(double));
+  if (v->type != OPTIM_CHOICE) return h;
+  h = fnv(h, &v->nvalues, sizeof v->nvalues);
+  for (int k = 0; k < v->nvalues; k++) h = fnv_text(h, v->values[k]);
+  return h;
+}
+
+/* an objective: column, metric, sense, aggregation over the cases (with its quantile and, per
+ * case, the case) and the min-max good and bad values */
+static uint64_t signature_objective(uint64_t h, const OptimObjective *o) {
+  h = fnv(h, o->name, strlen(o->name));
+  h = fnv(h, &o->sense, sizeof o->sense);
+  h = fnv(h, &o->good, sizeof(double));
+  h = fnv(h, &o->bad, sizeof(double));
+  h = fnv_text(h, o->metric);
+  h = fnv(h, &o->aggregate, sizeof o->aggregate);
+  h = fnv(h, &o->q, sizeof(double));
+  return fnv(h, &o->case_index, sizeof o->case_index);
+}
+
+/* a constraint: column, metric, operator, value, aggregation, or the outcome it asks for */
+static uint64_t signature_constraint(uint64_t h, const OptimConstraint *k) {
+  h = fnv(h, k->name, strlen(k->name));
+  h = fnv_text(h, k->metric);
+  h = fnv(h, &k->kind, sizeof k->kind);
+  h = fnv(h, &k->value, sizeof(double));
+  h = fnv(h, &k->aggregate, sizeof k->aggregate);
+  return fnv_text(h, k->outcome);
+}
+
+/* a case: its name and the case object as written (scenario, variant, duration, speed, goal,
+ * soil, model and the scenario parameters it sets) */
+static uint64_t signature_case(uint64_t h, const OptimCase *c) {
+  h = fnv_text(h, c->name);
+  return fnv_json(h, c->json);
+}
+
 static uint64_t problem_signature(const OptimProblem *p) {
   uint64_t h = 0xcbf29ce484222325ULL;
   h = fnv(h, p->benchmark, strlen(p->benchmark));
-  for (int i = 0; i < p->nvar; i++) {
-    h = fnv(h, p->vars[i].name, strlen(p->vars[i].name));
-    h = fnv(h, &p->vars[i].type, sizeof p->vars[i].type);
-    h = fnv(h, &p->vars[i].min, sizeof(double));
-    h = fnv(h, &p->vars[i].max, sizeof(double));
-  }
-  for (int j = 0; j < p->nobj; j++) {
-    h = fnv(h, p->objs[j].name, strlen(p->objs[j].name));
-    h = fnv(h, &p->objs[j].sense, sizeof p->objs[j].sense);
-    h = fnv(h, &p->objs[j].good, sizeof(double));
-    h = fnv(h, &p->objs[j].bad, sizeof(double));
-  }
-  for (int k = 0; k < p->ncon; k++) h = fnv(h, p->cons[k].name, strlen(p->cons[k].name));
+  for (int i = 0; i < p->nvar; i++) h = signature_variable(h, &p->vars[i]);
+  for (int j = 0; j < p->nobj; j++) h = signature_objective(h, &p->objs[j]);
+  for (int k = 0; k < p->ncon; k++) h = signature_constraint(h, &p->cons[k]);
+  /* a rover problem: the rover and the cases */
+  h = fnv_text(h, p->rover);
+  h = fnv_json(h, p->rover_json);
+  h = fnv(h, &p->ncase, sizeof p->ncase);
+  for (int c = 0; c < p->ncase; c++) h = signature_case(h, &p->cases[c]);
   const OptimAlgorithm *a = &p->alg;
   h = fnv(h, &a->method, sizeof a->method);
   h = fnv(h, &a->population, sizeof a->population);

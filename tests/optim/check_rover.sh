@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# check_rover.sh ROVERLAB OUTDIR demo|jobs|mpi|tipping|map|choices ASSETS PROBLEMS [MPIRUN] - rover
+# check_rover.sh ROVERLAB OUTDIR demo|jobs|mpi|tipping|map|choices|resume_changed ASSETS PROBLEMS [MPIRUN] - rover
 # problems end to end:
 #   demo     the demo problem on a budget of one generation: pareto.csv with its variable and
 #            objective columns and feasible designs, evaluations.csv with per-case metrics,
@@ -16,6 +16,10 @@
 #            radii) gives, at each point, the mass and power roverlab sim gives with that
 #            --rover, --soil and radius; a search writes the chosen names in pareto.csv and
 #            evaluations.csv, tries both families and both soils, and agrees across --jobs 1 and 2
+#   resume_changed  a search of the choices problem (one generation) is not resumed from a
+#            copy of the problem with the soils listed in another order, or with another case
+#            duration (exit 2, the message names the checkpoint); from an unchanged copy it is,
+#            and ends with the files of one search of the larger budget
 set -u
 exe=$1 out=$2 what=$3 assets=$4 problems=$5 mpirun=${6:-}
 rm -rf -- "$out"
@@ -115,6 +119,31 @@ case $what in
     sed 1d "$out/j1/pareto.csv" | cut -d, -f2,3 | grep -qvE '^(exomars|rocker_bogie),(lete_sand|mars_simulant)$' \
       && fail "pareto.csv: a rover or soil that is not a choice"
     echo "ok: rover and soil chosen"
+    ;;
+  resume_changed)
+    cp "$problems/choices.json" "$out/same.json"
+    sed 's/"choice": \["lete_sand", "mars_simulant"\]/"choice": ["mars_simulant", "lete_sand"]/' \
+      "$problems/choices.json" > "$out/soils.json"
+    sed 's/"duration_s": 4/"duration_s": 5/' "$problems/choices.json" > "$out/duration.json"
+    for f in soils duration; do
+      cmp -s "$out/same.json" "$out/$f.json" && fail "$f.json: the edit did not apply"
+    done
+    run optimize "$out/same.json" --out "$out/r" --jobs 2 --evaluations 8
+    for f in soils duration; do
+      "$exe" optimize "$out/$f.json" --out "$out/r" --jobs 2 --evaluations 16 --resume \
+        --assets "$assets" --quiet 2>"$out/$f.log"
+      rc=$?
+      [ $rc = 2 ] || { cat "$out/$f.log"; fail "resuming with $f.json exited with $rc, expected 2"; }
+      grep -qF "$out/r/checkpoint.json: written by a search with another problem" "$out/$f.log" \
+        || fail "resuming with $f.json: $(cat "$out/$f.log")"
+    done
+    run optimize "$out/same.json" --out "$out/r" --jobs 2 --evaluations 16 --resume
+    run optimize "$out/same.json" --out "$out/one" --jobs 2 --evaluations 16
+    for f in pareto.csv evaluations.csv; do
+      cmp -s "$out/r/$f" "$out/one/$f" || fail "$f differs between the resumed and the single search"
+    done
+    [ "$(wc -l < "$out/r/evaluations.csv")" = 17 ] || fail "evaluations.csv rows after resuming"
+    echo "ok: a changed problem is refused, the same one resumed"
     ;;
   *) fail "unknown check $what" ;;
 esac

@@ -12,7 +12,7 @@ add_test(NAME optim_units COMMAND test_optim_units)
 set(ROVERLAB_OPTIM_OUT ${CMAKE_BINARY_DIR}/optim_out)
 file(MAKE_DIRECTORY ${ROVERLAB_OPTIM_OUT})
 roverlab_optim_test(test_optim_search ${CMAKE_CURRENT_SOURCE_DIR}/optim/test_optim_search.c)
-foreach(case zdt1 zdt2 tnk dtlz2 minmax faults resume resume0 stop)
+foreach(case zdt1 zdt2 tnk dtlz2 minmax faults resume resume0 stop signature)
   add_test(NAME optim_${case} COMMAND test_optim_search ${ROVERLAB_OPTIM_OUT} ${case})
   set_tests_properties(optim_${case} PROPERTIES LABELS optim TIMEOUT 60)
 endforeach()
@@ -157,7 +157,7 @@ add_test(NAME optim_bad_map_missing COMMAND ${ROVERLAB_OPTIM_EXPECT} 2
 set_tests_properties(optim_bad_map_missing PROPERTIES LABELS optim)
 
 # ---- rover problems end to end (tests/optim/check_rover.sh)
-foreach(case demo jobs tipping map choices)
+foreach(case demo jobs tipping map choices resume_changed)
   add_test(NAME optim_rover_${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optim/check_rover.sh
     $<TARGET_FILE:roverlab> ${ROVERLAB_OPTIM_OUT}/rover_${case} ${case} ${CMAKE_SOURCE_DIR}/assets
     ${CMAKE_CURRENT_SOURCE_DIR}/optim/rover)

@@ -9,7 +9,10 @@
  *   resume    a search killed with SIGKILL mid-generation and resumed ends with the files of
  *             an uninterrupted one, repeating no evaluation
  *   resume0   the same, killed in the initial population, before any checkpoint
- *   stop      the same through the library's stop hook, in this process */
+ *   stop      the same through the library's stop hook, in this process
+ *   signature a rover problem's search (a stand-in evaluator) refuses to resume after any edit
+ *             of a choice's values, an objective's or a constraint's aggregation, operator or
+ *             value, a case or the rover; unchanged it resumes to the files of a straight run */
 #include <errno.h>
 #include <stdint.h>
 #include <math.h>
@@ -369,9 +372,108 @@ static void test_stop(void) {
   optim_problem_free(p);
 }
 
+/* ---- the checkpoint's signature ---- */
+
+/* a rover problem for the signature: a continuous variable, a choice, two objectives and a
+ * constraint, two cases; the objectives and constraints are named, so that their columns
+ * stay the same under each edit */
+static const char k_sig_problem[] =
+    "{\"name\": \"sig\", \"rover\": \"exomars\",\n"
+    " \"variables\": [{\"name\": \"wheel_radius\", \"min\": 0.1, \"max\": 0.2},\n"
+    "   {\"name\": \"soil\", \"choice\": [\"lete_sand\", \"mars_simulant\", \"dry_sand\"]}],\n"
+    " \"cases\": [{\"name\": \"a\", \"scenario\": \"flat_soft\", \"duration_s\": 4},\n"
+    "   {\"name\": \"b\", \"scenario\": \"slope\", \"set\": {\"slope_deg\": 10}}],\n"
+    " \"objectives\": [{\"name\": \"m\", \"metric\": \"mass_kg\", \"sense\": \"min\", \"aggregate\": \"worst\"},\n"
+    "   {\"name\": \"p\", \"metric\": \"avg_power_W\", \"sense\": \"min\", \"aggregate\": \"quantile\", \"q\": 0.5}],\n"
+    " \"constraints\": [{\"name\": \"c\", \"metric\": \"distance_m\", \"op\": \">=\", \"value\": 1, \"aggregate\": \"worst\"}],\n"
+    " \"algorithm\": {\"population\": 8, \"evaluations\": 16, \"seed\": 2}}";
+
+/* each edit of k_sig_problem that makes another problem: the text replaced and its
+ * replacement */
+static const char *const k_sig_edits[][2] = {
+    {"[\"lete_sand\", \"mars_simulant\", \"dry_sand\"]", "[\"mars_simulant\", \"lete_sand\", \"dry_sand\"]"},
+    {"[\"lete_sand\", \"mars_simulant\", \"dry_sand\"]", "[\"lete_sand\", \"mars_simulant\", \"clayey_soil\"]"},
+    {"\"aggregate\": \"worst\"}", "\"aggregate\": \"mean\"}"},
+    {"\"q\": 0.5", "\"q\": 0.9"},
+    {"\"metric\": \"mass_kg\"", "\"metric\": \"wheel_mass_kg\""},
+    {"\"op\": \">=\"", "\"op\": \"<=\""},
+    {"\"value\": 1,", "\"value\": 2,"},
+    {"\"value\": 1, \"aggregate\": \"worst\"", "\"value\": 1, \"aggregate\": \"mean\""},
+    {"\"duration_s\": 4", "\"duration_s\": 5"},
+    {"\"scenario\": \"slope\"", "\"scenario\": \"slope_steep\""},
+    {"\"slope_deg\": 10", "\"slope_deg\": 12"},
+    {"\"set\": {\"slope_deg\": 10}", "\"variant\": 2, \"set\": {\"slope_deg\": 10}"},
+    {"\"duration_s\": 4}", "\"duration_s\": 4, \"soil\": \"dry_sand\"}"},
+    {"\"rover\": \"exomars\"", "\"rover\": \"rocker_bogie\""},
+};
+
+/* stands in for the rover evaluator: smooth in the radius, a step per soil */
+static int sig_eval(void *ctx, const double *x, double *f, double *g, char *outcome,
+                    size_t outcome_size, char *detail, size_t detail_size) {
+  (void)ctx;
+  f[0] = x[0] + 0.1 * x[1];
+  f[1] = 1.0 / x[0] + x[1];
+  g[0] = 0;
+  snprintf(outcome, outcome_size, "completed");
+  detail[0] = 0;
+  (void)detail_size;
+  return 0;
+}
+
+/* k_sig_problem with edit e (-1: none) and the budget `evaluations` */
+static OptimProblem *sig_problem(int e, long evaluations) {
+  char text[4096];
+  snprintf(text, sizeof text, "%s", k_sig_problem);
+  if (e >= 0) {
+    char *at = strstr(text, k_sig_edits[e][0]);
+    if (!at) {
+      fprintf(stderr, "signature: edit %d: \"%s\" is not in the problem\n", e, k_sig_edits[e][0]);
+      exit(1);
+    }
+    char rest[4096];
+    snprintf(rest, sizeof rest, "%s", at + strlen(k_sig_edits[e][0]));
+    snprintf(at, sizeof text - (size_t)(at - text), "%s%s", k_sig_edits[e][1], rest);
+  }
+  OptimProblem *p = problem(text);
+  p->alg.evaluations = evaluations;
+  return p;
+}
+
+static void test_signature(void) {
+  OptimEvaluator ev = {.nvar = 2, .nobj = 2, .ncon = 1, .ctx = NULL, .evaluate = sig_eval};
+  const char *a = dir("signature"), *b = dir("signature_straight");
+  OptimRunSummary s;
+  OptimProblem *p = sig_problem(-1, 16);
+  ENSURE(run(p, &ev, a, 0, 0, &s) == 0 && s.evaluations == 16);
+  optim_problem_free(p);
+  char ckpt[1100];
+  snprintf(ckpt, sizeof ckpt, "%s/checkpoint.json", a);
+  int nedit = (int)(sizeof k_sig_edits / sizeof k_sig_edits[0]);
+  for (int e = 0; e < nedit; e++) {
+    p = sig_problem(e, 24);
+    OptimRunOptions o = optim_run_options_default();
+    o.out_dir = a;
+    o.resume = 1;
+    char err[2048] = "";
+    int rc = optim_run(p, &ev, &o, &s, err, sizeof err);
+    if (rc != 2 || !strstr(err, ckpt) || !strstr(err, "written by a search with another problem"))
+      fprintf(stderr, "signature: edit \"%s\" -> \"%s\": resume returned %d: %s\n",
+              k_sig_edits[e][0], k_sig_edits[e][1], rc, err);
+    ENSURE(rc == 2);
+    ENSURE(strstr(err, ckpt) != NULL && strstr(err, "written by a search with another problem") != NULL);
+    optim_problem_free(p);
+  }
+  /* unchanged (also after the refusals), the search resumes and extends to a straight run's */
+  p = sig_problem(-1, 24);
+  ENSURE(run(p, &ev, a, 0, 1, &s) == 0 && s.evaluations == 24 && s.evaluated == 8);
+  ENSURE(run(p, &ev, b, 0, 0, &s) == 0);
+  ENSURE(same_search(a, b));
+  optim_problem_free(p);
+}
+
 int main(int argc, char **argv) {
   if (argc < 3) {
-    fprintf(stderr, "usage: test_optim_search OUTDIR zdt1|zdt2|tnk|dtlz2|minmax|faults|resume|resume0|stop\n");
+    fprintf(stderr, "usage: test_optim_search OUTDIR zdt1|zdt2|tnk|dtlz2|minmax|faults|resume|resume0|stop|signature\n");
     return 2;
   }
   snprintf(g_base, sizeof g_base, "%s", argv[1]);
@@ -386,6 +488,7 @@ int main(int argc, char **argv) {
   else if (strcmp(t, "resume") == 0) test_resume(3);
   else if (strcmp(t, "resume0") == 0) test_resume(-1);
   else if (strcmp(t, "stop") == 0) test_stop();
+  else if (strcmp(t, "signature") == 0) test_signature();
   else {
     fprintf(stderr, "unknown test %s\n", t);
     return 2;
