@@ -62,8 +62,15 @@ static int write_search_json(const OptimProblem *p, const char *path) {
     const OptimVariable *v = &p->vars[p->map_var[t]];
     cJSON *o = cJSON_CreateObject();
     cJSON_AddStringToObject(o, "name", v->name);
-    cJSON_AddNumberToObject(o, "min", v->min);
-    cJSON_AddNumberToObject(o, "max", v->max);
+    if (v->type == OPTIM_CHOICE) {
+      /* as search.json of a search: the values in their order (map.csv holds them as text) */
+      cJSON_AddStringToObject(o, "type", "choice");
+      cJSON *vals = cJSON_AddArrayToObject(o, "values");
+      for (int k = 0; k < v->nvalues; k++) cJSON_AddItemToArray(vals, cJSON_CreateString(v->values[k]));
+    } else {
+      cJSON_AddNumberToObject(o, "min", v->min);
+      cJSON_AddNumberToObject(o, "max", v->max);
+    }
     cJSON_AddNumberToObject(o, "points", p->map_points[t]);
     cJSON_AddItemToArray(vars, o);
   }
