@@ -93,20 +93,42 @@ double plot_font(const PlotCanvas *c, double base) {
   return base * s;
 }
 
-/* the ticks of an axis: the multiples of its step inside its range */
-static int tick_range(const PlotAxis *a, double *k0) {
+void plot_axis_categories(PlotAxis *a, int n, const char *names) {
+  a->ncat = n;
+  a->cat = names;
+  a->step = 1;
+  a->scale = 1;
+}
+
+/* the multiples of the step inside the range; on a choice's axis those that are its names */
+int plot_axis_ticks(const PlotAxis *a, double *k0) {
   *k0 = ceil(a->min / a->step - 1e-6);
   double k1 = floor(a->max / a->step + 1e-6);
+  if (a->ncat > 0) {
+    *k0 = fmax(*k0, 0);
+    k1 = fmin(k1, a->ncat - 1);
+  }
   return k1 >= *k0 ? (int)(k1 - *k0) + 1 : 0;
+}
+
+void plot_axis_tick_label(const PlotAxis *a, double v, char *buf, size_t size) {
+  if (a->ncat <= 0) {
+    plot_tick_text(v, a->step, buf, size);
+    return;
+  }
+  long i = lround(v);
+  const char *name = a->cat;
+  for (long k = 0; k < i && k < a->ncat; k++) name += strlen(name) + 1;
+  snprintf(buf, size, "%s", i >= 0 && i < a->ncat ? name : "");
 }
 
 double plot_ticks_width(PlotCanvas *c, const PlotAxis *a) {
   double w = 0;
   char t[64];
   double k0;
-  int n = tick_range(a, &k0);
+  int n = plot_axis_ticks(a, &k0);
   for (int i = 0; i < n; i++) {
-    plot_tick_text((k0 + i) * a->step, a->step, t, sizeof t);
+    plot_axis_tick_label(a, (k0 + i) * a->step, t, sizeof t);
     w = fmax(w, plot_text_width(c, t, plot_font(c, 12), 0));
   }
   return w;
@@ -131,7 +153,7 @@ void plot_panel_axes(PlotCanvas *c, const PlotPanel *p, int flags) {
   cairo_t *cr = c->cr;
   double fs = plot_font(c, 12), fl = plot_font(c, 13.5), tick = 5;
   double kx, ky;
-  int nx = tick_range(&p->x, &kx), ny = tick_range(&p->y, &ky);
+  int nx = plot_axis_ticks(&p->x, &kx), ny = plot_axis_ticks(&p->y, &ky);
   char t[64];
   cairo_save(cr);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
@@ -169,7 +191,7 @@ void plot_panel_axes(PlotCanvas *c, const PlotPanel *p, int flags) {
       cairo_line_to(cr, round(x) + 0.5, p->bottom + tick);
       cairo_stroke(cr);
       plot_set_rgb(cr, PLOT_INK);
-      plot_tick_text(v, p->x.step, t, sizeof t);
+      plot_axis_tick_label(&p->x, v, t, sizeof t);
       plot_text(c, x, p->bottom + tick + 2, t, fs, 0, 0.5, 0, 0);
     }
     xlab_bottom = p->bottom + tick + 2 + fs * 1.25;
@@ -184,7 +206,7 @@ void plot_panel_axes(PlotCanvas *c, const PlotPanel *p, int flags) {
       cairo_line_to(cr, p->left, round(y) + 0.5);
       cairo_stroke(cr);
       plot_set_rgb(cr, PLOT_INK);
-      plot_tick_text(v, p->y.step, t, sizeof t);
+      plot_axis_tick_label(&p->y, v, t, sizeof t);
       plot_text(c, p->left - tick - 3, y, t, fs, 0, 1, 0.5, 0);
     }
     ylab_left = p->left - tick - 3 - plot_ticks_width(c, &p->y);
@@ -241,6 +263,25 @@ void plot_info_add(PlotInfo *info, const PlotPanel *p, const char *xname, const 
   q->ymax = p->y.max / p->y.scale;
   snprintf(q->xname, sizeof q->xname, "%s", xname ? xname : "");
   snprintf(q->yname, sizeof q->yname, "%s", yname ? yname : "");
+  plot_info_ticks(&p->x, q->xticks, sizeof q->xticks);
+  plot_info_ticks(&p->y, q->yticks, sizeof q->yticks);
+}
+
+void plot_info_ticks(const PlotAxis *a, char *out, size_t size) {
+  size_t n = 0;
+  double k0;
+  int nt = a->step > 0 ? plot_axis_ticks(a, &k0) : 0;
+  out[0] = 0;
+  for (int i = 0; i < nt && n < size; i++) {
+    char t[64];
+    plot_axis_tick_label(a, (k0 + i) * a->step, t, sizeof t);
+    int m = snprintf(out + n, size - n, "%s%s", i ? "\n" : "", t);
+    if (m < 0 || (size_t)m >= size - n) {
+      out[n] = 0; /* only whole labels */
+      break;
+    }
+    n += (size_t)m;
+  }
 }
 
 double plot_title(PlotCanvas *c, const char *title, const char *subtitle) {

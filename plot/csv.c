@@ -284,28 +284,6 @@ int plot_table_numbers(const PlotTable *t, int col, int allow_missing, double *o
   return PLOT_OK;
 }
 
-int plot_table_levels(const PlotTable *t, int col, double *out, char *err, size_t err_size) {
-  int names = 0;
-  for (int r = 0; r < t->nrow && !names; r++) {
-    const char *c = plot_table_cell(t, r, col);
-    char *end = NULL;
-    strtod(c, &end);
-    names = c[0] && (end == c || *end);
-  }
-  if (!names) return plot_table_numbers(t, col, 1, out, err, err_size);
-  int nlevel = 0;
-  for (int r = 0; r < t->nrow; r++) {
-    const char *c = plot_table_cell(t, r, col);
-    out[r] = NAN;
-    if (!c[0]) continue;
-    int k = 0;
-    for (; k < r; k++)
-      if (!isnan(out[k]) && strcmp(plot_table_cell(t, k, col), c) == 0) break;
-    out[r] = k < r ? out[k] : nlevel++;
-  }
-  return PLOT_OK;
-}
-
 int plot_table_nonempty(const PlotTable *t, char *err, size_t err_size) {
   if (t->nrow > 0) return PLOT_OK;
   return plot_fail(err, err_size, PLOT_ERR_INPUT, "%s: a header but no data rows: expected at least one row",

@@ -1,8 +1,9 @@
-/* map.c - the feasible-region map (map.csv): two design variables on the axes, each grid
- * point a cell coloured by an objective (or by feasibility), infeasible cells grey, and the
- * boundary of the non-dominated set S (on_front) drawn around its cells. Rows that share a
- * cell (more variables mapped than shown) fill it together: feasible when any is, on the
- * front when any is, coloured by the best feasible value. */
+/* map.c - the feasible-region map (map.csv): two design variables on the axes (a choice of
+ * names with its names as the ticks), each grid point a cell coloured by an objective (or by
+ * feasibility), infeasible cells grey, and the boundary of the non-dominated set S
+ * (on_front) drawn around its cells. Rows that share a cell (more variables mapped than
+ * shown) fill it together: feasible when any is, on the front when any is, coloured by the
+ * best feasible value. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -110,8 +111,15 @@ int plot_map(const char *input, const char *out, const PlotOptions *opt, PlotInf
   if (!rc && (!v || !gx)) rc = plot_fail(err, err_size, PLOT_ERR_INPUT, "out of memory");
   double *xv = v, *yv = v + n, *cv_ = v + 2 * n, *feas = v + 3 * n, *front = v + 4 * n, *tmp = v + 5 * n;
   int oc = rc ? -1 : plot_table_find(&t, "on_front");
-  if (!rc) rc = plot_table_levels(&t, xc, xv, err, err_size);
-  if (!rc) rc = plot_table_levels(&t, yc, yv, err, err_size);
+  /* the axes' variables: a choice of names is numbered in search.json's order (else in the
+   * order its names first appear) */
+  int xk = rc ? -1 : plot_search_variable(&s, xn), yk = rc ? -1 : plot_search_variable(&s, yn);
+  const PlotTable *tables[1] = {&t};
+  if (!rc && (xk < 0 || yk < 0)) rc = plot_fail(err, err_size, PLOT_ERR_INPUT, "%s: more than %d variables: expected fewer", path, PLOT_MAX_NAMES);
+  if (!rc) rc = plot_search_levels(&s, xk, tables, 1, err, err_size);
+  if (!rc) rc = plot_search_levels(&s, yk, tables, 1, err, err_size);
+  if (!rc) rc = plot_table_variable(&t, &s, xk, xv, err, err_size);
+  if (!rc) rc = plot_table_variable(&t, &s, yk, yv, err, err_size);
   for (int r = 0; r < n && !rc; r++)
     if (isnan(xv[r]) || isnan(yv[r]))
       rc = plot_fail(err, err_size, PLOT_ERR_INPUT, "%s: line %d: an empty grid coordinate: "
@@ -182,6 +190,9 @@ int plot_map(const char *input, const char *out, const PlotOptions *opt, PlotInf
   plot_axis_label(&p.y, yn, fmax(fabs(ey[0]), fabs(ey[ny])));
   plot_axis_fit(&p.x, ex[0], ex[nx], 7);
   plot_axis_fit(&p.y, ey[0], ey[ny], 7);
+  /* a choice of names: its names under its cells */
+  plot_search_axis(&s, xk, &p.x);
+  plot_search_axis(&s, yk, &p.y);
   /* the frame ends at the outer cells */
   p.x.min = ex[0] * p.x.scale;
   p.x.max = ex[nx] * p.x.scale;

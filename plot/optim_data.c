@@ -1,6 +1,7 @@
-/* optim_data.c - an optimizer folder's evaluations and Pareto set as numbers: variables and
- * objectives per design, feasibility from the violation column; without pareto.csv the
- * Pareto set is the non-dominated feasible evaluations. */
+/* optim_data.c - an optimizer folder's evaluations and Pareto set as numbers: variables (a
+ * choice's name as the index of its value, the same in both files) and objectives per
+ * design, feasibility from the violation column; without pareto.csv the Pareto set is the
+ * non-dominated feasible evaluations. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,7 +22,7 @@ static int table_values(const PlotTable *t, const PlotSearch *s, double **var, d
     return plot_fail(err, err_size, PLOT_ERR_INPUT, "%s: out of memory", t->path);
   }
   for (int k = 0; k < s->nvar && !rc; k++) {
-    rc = plot_table_levels(t, plot_table_find(t, s->var[k]), col, err, err_size);
+    rc = plot_table_variable(t, s, k, col, err, err_size);
     for (int i = 0; i < n; i++) (*var)[(size_t)i * s->nvar + k] = col[i];
   }
   for (int k = 0; k < s->nobj && !rc; k++) {
@@ -121,6 +122,12 @@ int plot_optim_load(const char *input, const char *objectives, PlotOptimData *d,
   if (!rc && have_par) rc = plot_search_check(&d->s, &tp, err, err_size);
   if (!rc && have_eval) rc = plot_table_nonempty(&te, err, err_size);
   if (!rc && !have_eval) rc = plot_table_nonempty(&tp, err, err_size);
+  /* a choice's names number the same in both files */
+  const PlotTable *tables[2];
+  int nt = 0;
+  if (have_eval) tables[nt++] = &te;
+  if (have_par) tables[nt++] = &tp;
+  for (int k = 0; !rc && k < d->s.nvar; k++) rc = plot_search_levels(&d->s, k, tables, nt, err, err_size);
   if (!rc && have_eval) {
     d->neval = te.nrow;
     rc = table_values(&te, &d->s, &d->eval_var, &d->eval_obj, &d->eval_feasible, err, err_size);

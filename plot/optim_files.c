@@ -2,6 +2,7 @@
  * columns are variables and which objectives (search.json, else the --objectives list). */
 #include <cJSON.h>
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -58,6 +59,65 @@ static int json_name(const cJSON *item, const char *file, const char *path, int 
     return plot_fail(err, err_size, PLOT_ERR_INPUT, "%s: $.%s[%d].name: %zu characters: expected at most 63", file,
                      path, i, strlen(n->valuestring));
   strcpy(dst, n->valuestring);
+  return PLOT_OK;
+}
+
+/* a cell or value that is not a number: a choice's name */
+static int is_name(const char *text) {
+  char *end = NULL;
+  strtod(text, &end);
+  return text[0] && (end == text || *end);
+}
+
+/* appends a name to variable k's values (the values of one variable are added together) */
+static int level_add(PlotSearch *s, int k, const char *name, const char *where, char *err,
+                     size_t err_size) {
+  size_t n = strlen(name) + 1;
+  if ((size_t)s->level_used + n > sizeof s->level_text)
+    return plot_fail(err, err_size, PLOT_ERR_INPUT, "%s: the names of the choice variables' values "
+                     "take more than %zu bytes: expected fewer or shorter names", where,
+                     sizeof s->level_text);
+  if (s->nlevel[k] == 0) s->level_at[k] = s->level_used;
+  memcpy(s->level_text + s->level_used, name, n);
+  s->level_used += (int)n;
+  s->nlevel[k]++;
+  return PLOT_OK;
+}
+
+/* the index of `name` among variable k's values, or -1 */
+static int level_find(const PlotSearch *s, int k, const char *name) {
+  const char *v = s->level_text + s->level_at[k];
+  for (int i = 0; i < s->nlevel[k]; i++, v += strlen(v) + 1)
+    if (strcmp(v, name) == 0) return i;
+  return -1;
+}
+
+/* a choice's "values" in search.json: kept as its names when one of them is a name (a choice
+ * of numbers is a variable of numbers) */
+static int json_values(const cJSON *vals, const char *file, int i, PlotSearch *s, char *err,
+                       size_t err_size) {
+  if (!cJSON_IsArray(vals))
+    return plot_fail(err, err_size, PLOT_ERR_INPUT, "%s: $.variables[%d].values: not an array: "
+                     "expected an array of the choice's values", file, i);
+  int names = 0, j = 0;
+  const cJSON *e;
+  cJSON_ArrayForEach(e, vals) {
+    if (!cJSON_IsString(e) && !cJSON_IsNumber(e))
+      return plot_fail(err, err_size, PLOT_ERR_INPUT, "%s: $.variables[%d].values[%d]: not a string "
+                       "or a number: expected a choice's value", file, i, j);
+    names |= cJSON_IsString(e) && is_name(e->valuestring);
+    j++;
+  }
+  if (!names) return PLOT_OK;
+  char where[1200];
+  snprintf(where, sizeof where, "%s: $.variables[%d].values", file, i);
+  cJSON_ArrayForEach(e, vals) {
+    char num[32];
+    if (cJSON_IsNumber(e)) snprintf(num, sizeof num, "%.17g", e->valuedouble);
+    int rc = level_add(s, i, cJSON_IsString(e) ? e->valuestring : num, where, err, err_size);
+    if (rc) return rc;
+  }
+  s->level_listed[i] = 1;
   return PLOT_OK;
 }
 
@@ -125,6 +185,8 @@ static int read_search_json(const char *file, PlotSearch *s, char *err, size_t e
         s->vmax[i] = mx->valuedouble;
         s->has_bounds[i] = 1;
       }
+      const cJSON *vals = cJSON_GetObjectItemCaseSensitive(it, "values");
+      if (vals && (rc = json_values(vals, file, i, s, err, err_size))) break;
       i++;
     }
   s->nvar = i;
@@ -233,4 +295,71 @@ int plot_search_check(const PlotSearch *s, const PlotTable *t, char *err, size_t
     if (plot_table_require(t, s->var[k], "a column per variable of search.json", err, err_size) < 0)
       return PLOT_ERR_INPUT;
   return PLOT_OK;
+}
+
+int plot_search_variable(PlotSearch *s, const char *name) {
+  for (int k = 0; k < s->nvar; k++)
+    if (strcmp(s->var[k], name) == 0) return k;
+  if (s->nvar == PLOT_MAX_NAMES || strlen(name) >= sizeof s->var[0]) return -1;
+  snprintf(s->var[s->nvar], sizeof s->var[0], "%s", name);
+  return s->nvar++;
+}
+
+int plot_search_levels(PlotSearch *s, int k, const PlotTable *const *t, int nt, char *err,
+                       size_t err_size) {
+  if (s->nlevel[k] > 0) return PLOT_OK;
+  int names = 0;
+  for (int i = 0; i < nt && !names; i++) {
+    int col = plot_table_find(t[i], s->var[k]);
+    for (int r = 0; col >= 0 && r < t[i]->nrow && !names; r++) names = is_name(plot_table_cell(t[i], r, col));
+  }
+  for (int i = 0; i < nt && names; i++) {
+    int col = plot_table_find(t[i], s->var[k]);
+    char where[1200];
+    snprintf(where, sizeof where, "%s: column \"%s\"", t[i]->path, s->var[k]);
+    for (int r = 0; col >= 0 && r < t[i]->nrow; r++) {
+      const char *c = plot_table_cell(t[i], r, col);
+      int rc = c[0] && level_find(s, k, c) < 0 ? level_add(s, k, c, where, err, err_size) : PLOT_OK;
+      if (rc) return rc;
+    }
+  }
+  return PLOT_OK;
+}
+
+/* variable k's values as a list for messages: "a, b, c" (cut at the buffer's end) */
+static void level_list(const PlotSearch *s, int k, char *out, size_t size) {
+  size_t n = 0;
+  const char *v = s->level_text + s->level_at[k];
+  out[0] = 0;
+  for (int i = 0; i < s->nlevel[k] && n < size; i++, v += strlen(v) + 1) {
+    int m = snprintf(out + n, size - n, "%s%s", i ? ", " : "", v);
+    if (m < 0) break;
+    n += (size_t)m;
+  }
+}
+
+int plot_table_variable(const PlotTable *t, const PlotSearch *s, int k, double *out, char *err,
+                        size_t err_size) {
+  int col = plot_table_find(t, s->var[k]);
+  if (col < 0)
+    return plot_fail(err, err_size, PLOT_ERR_INPUT, "%s: no column \"%s\": expected a column per "
+                     "variable", t->path, s->var[k]);
+  if (s->nlevel[k] == 0) return plot_table_numbers(t, col, 1, out, err, err_size);
+  for (int r = 0; r < t->nrow; r++) {
+    const char *c = plot_table_cell(t, r, col);
+    int i = c[0] ? level_find(s, k, c) : -1;
+    out[r] = i >= 0 ? i : NAN;
+    if (c[0] && i < 0) {
+      char list[512];
+      level_list(s, k, list, sizeof list);
+      return plot_fail(err, err_size, PLOT_ERR_INPUT, "%s: line %d, column \"%s\": value \"%s\": "
+                       "expected one of the values search.json lists (%s)", t->path, t->line[r],
+                       s->var[k], c, list);
+    }
+  }
+  return PLOT_OK;
+}
+
+void plot_search_axis(const PlotSearch *s, int k, PlotAxis *a) {
+  if (s->nlevel[k] > 0) plot_axis_categories(a, s->nlevel[k], s->level_text + s->level_at[k]);
 }

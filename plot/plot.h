@@ -46,6 +46,9 @@ typedef struct PlotPanelInfo {
   double left, top, right, bottom;
   double xmin, xmax, ymin, ymax;
   char xname[64], yname[64]; /* the columns on the axes ("" when none) */
+  /* the labels of each axis's ticks in order, "\n"-separated ("" when it has none): numbers,
+   * or a choice variable's names */
+  char xticks[256], yticks[256];
 } PlotPanelInfo;
 
 #define PLOT_MAX_PANELS 64

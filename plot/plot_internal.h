@@ -33,10 +33,6 @@ const char *plot_table_cell(const PlotTable *t, int row, int col);
  * otherwise it is an error like any non-numeric cell. */
 int plot_table_numbers(const PlotTable *t, int col, int allow_missing, double *out, char *err,
                        size_t err_size);
-/* a design variable's column: numbers as plot_table_numbers reads them (allow_missing), or,
- * when a cell holds a name (a choice variable's value), every distinct text numbered 0, 1, ...
- * in the order it first appears (empty cells NAN) */
-int plot_table_levels(const PlotTable *t, int col, double *out, char *err, size_t err_size);
 /* the violation column: numbers, "inf" for a failed evaluation, NAN for an empty cell */
 int plot_table_violations(const PlotTable *t, int vc, double *col, char *err, size_t err_size);
 /* the table must have rows */
@@ -93,6 +89,10 @@ typedef struct PlotAxis {
   double min, max, step; /* the frame's range and the tick spacing */
   double scale;          /* values are drawn multiplied by it (m shown in mm: 1000) */
   char label[160];
+  /* a choice's axis: ncat names, NUL-separated from cat (held by the PlotSearch they come
+   * from), value i standing for name i; its ticks are the names at 0 .. ncat - 1 */
+  int ncat;
+  const char *cat;
 } PlotAxis;
 
 typedef struct PlotPanel {
@@ -111,6 +111,14 @@ double plot_px(const PlotPanel *p, double x);
 double plot_py(const PlotPanel *p, double y);
 /* a tick value as text, with the decimals the step needs */
 void plot_tick_text(double v, double step, char *buf, size_t size);
+/* makes a a choice's axis of n names (NUL-separated from names): ticks a step of 1 apart,
+ * drawn unscaled; the caller sets the range */
+void plot_axis_categories(PlotAxis *a, int n, const char *names);
+/* the ticks of an axis: count, the first at *k0 * a->step (on a choice's axis only its names'
+ * positions) */
+int plot_axis_ticks(const PlotAxis *a, double *k0);
+/* the label of the tick at v (shown units): the name on a choice's axis, else the number */
+void plot_axis_tick_label(const PlotAxis *a, double v, char *buf, size_t size);
 
 enum {
   PLOT_TICKS_X = 1,
@@ -126,6 +134,8 @@ void plot_panel_clip(PlotCanvas *c, const PlotPanel *p);
 void plot_panel_unclip(PlotCanvas *c);
 /* records the panel for the caller */
 void plot_info_add(PlotInfo *info, const PlotPanel *p, const char *xname, const char *yname);
+/* an axis's tick labels, "\n"-separated, as PlotPanelInfo holds them (whole labels only) */
+void plot_info_ticks(const PlotAxis *a, char *out, size_t size);
 
 /* a line through the points, broken where a value is not finite */
 void plot_polyline(PlotCanvas *c, const PlotPanel *p, const double *x, const double *y, int n,
@@ -184,6 +194,7 @@ const char *plot_wheel_quantity(const char *column, int *wheel);
 /* ---- the optimizer's folder (optim_files.c) ------------------------------------------------ */
 
 #define PLOT_MAX_NAMES 64
+#define PLOT_LEVEL_TEXT 16384 /* the names of every choice variable's values, NULs included */
 typedef struct PlotSearch {
   int nvar, nobj;
   char var[PLOT_MAX_NAMES][64];
@@ -192,6 +203,12 @@ typedef struct PlotSearch {
   char obj[PLOT_MAX_NAMES][64];
   int maximize[PLOT_MAX_NAMES];
   int from_json; /* read from search.json */
+  /* a choice variable whose values are names: nlevel[k] of them, NUL-separated from
+   * level_text + level_at[k] (0 for a variable of numbers); level_listed[k] when search.json
+   * listed them, else they are the names the files hold */
+  int nlevel[PLOT_MAX_NAMES], level_at[PLOT_MAX_NAMES], level_listed[PLOT_MAX_NAMES];
+  int level_used;
+  char level_text[PLOT_LEVEL_TEXT];
 } PlotSearch;
 
 /* an input path split into the folder and, when it names a file, that file */
@@ -209,6 +226,21 @@ int plot_search_load(const PlotInput *in, const PlotTable *t, const char *object
                      PlotSearch *s, char *err, size_t err_size);
 /* each variable and objective of s must be a column of t */
 int plot_search_check(const PlotSearch *s, const PlotTable *t, char *err, size_t err_size);
+/* the index of variable `name` in s, added (without bounds) when s does not have it; -1 when
+ * s is full */
+int plot_search_variable(PlotSearch *s, const char *name);
+/* variable k's values when they are names: search.json's list, else, when a cell of its
+ * column in one of the nt tables holds a name, every distinct non-empty cell in the order it
+ * first appears, table after table (s->nlevel[k] stays 0 for a variable of numbers) */
+int plot_search_levels(PlotSearch *s, int k, const PlotTable *const *t, int nt, char *err,
+                       size_t err_size);
+/* variable k's column of t as numbers into out[t->nrow]: a name as the index of its value
+ * (one search.json does not list is an error), a number as plot_table_numbers reads it
+ * (empty or nan: NAN) */
+int plot_table_variable(const PlotTable *t, const PlotSearch *s, int k, double *out, char *err,
+                        size_t err_size);
+/* variable k as an axis of names (no change when its values are numbers) */
+void plot_search_axis(const PlotSearch *s, int k, PlotAxis *a);
 
 /* the options' size, else the kind's default */
 void plot_size(PlotKind kind, const PlotOptions *opt, int *w, int *h);

@@ -8,7 +8,7 @@ target_compile_options(test_plot PRIVATE ${ROVERLAB_WARNINGS} -Wno-missing-proto
 set(ROVERLAB_PLOT_DATA ${CMAKE_CURRENT_SOURCE_DIR}/plot/data)
 set(ROVERLAB_PLOT_BAD ${CMAKE_CURRENT_SOURCE_DIR}/plot/bad)
 set(ROVERLAB_PLOT_OUT ${CMAKE_BINARY_DIR}/plot_out)
-foreach(case kinds front_mapping telemetry_mapping map_mapping other_mappings svg bad_input optim_dir)
+foreach(case kinds front_mapping telemetry_mapping map_mapping other_mappings svg bad_input optim_dir choices)
   add_test(NAME plot_${case} COMMAND test_plot ${case} ${ROVERLAB_PLOT_DATA} ${ROVERLAB_PLOT_OUT}/${case})
 endforeach()
 

@@ -478,6 +478,112 @@ static int case_optim_dir(void) {
   return ENSURE_DONE();
 }
 
+/* ---- choice variables: their names at their ticks ------------------------------------------ */
+
+/* an optimizer folder with a choice of soils whose names search.json lists in another order
+ * than the files first hold them, and whose Pareto design is the last listed */
+static void write_choice_search(const char *dir, const char *extra_row) {
+  mkdir(dir, 0777);
+  write_file(path_in(dir, "search.json"),
+             "{\"variables\": [{\"name\": \"wheel_radius\", \"type\": \"continuous\", \"min\": 0.1, \"max\": 0.2},\n"
+             " {\"name\": \"soil\", \"type\": \"choice\", \"values\": [\"mars_simulant\", \"lete_sand\", \"dry_sand\"]}],\n"
+             " \"objectives\": [{\"name\": \"mass_kg\", \"sense\": \"min\"}, {\"name\": \"avg_power_W\", \"sense\": \"min\"}]}\n");
+  char rows[1024];
+  snprintf(rows, sizeof rows, "index,generation,wheel_radius,soil,mass_kg,avg_power_W,violation,outcome,reason\n"
+                              "0,0,0.11,lete_sand,200,3,0,completed,\n"
+                              "1,0,0.19,mars_simulant,260,2,0,completed,\n"
+                              "2,0,0.15,dry_sand,180,1,0,completed,\n%s", extra_row);
+  write_file(path_in(dir, "evaluations.csv"), rows);
+  write_file(path_in(dir, "pareto.csv"), "wheel_radius,soil,mass_kg,avg_power_W,violation,outcome\n"
+                                         "0.15,dry_sand,180,1,0,completed\n");
+}
+
+static int case_choices(void) {
+  char dir[1200], out[1300], err[1024];
+  PlotInfo info;
+  snprintf(dir, sizeof dir, "%s/choices", out_dir);
+  write_choice_search(dir, "");
+  /* parallel coordinates: the soil axis has the names in search.json's order, bottom to top */
+  snprintf(out, sizeof out, "%s/parallel.png", dir);
+  int rc = plot_draw(PLOT_PARALLEL, dir, out, NULL, &info, err, sizeof err);
+  if (rc) fprintf(stderr, "%s\n", err);
+  ENSURE(rc == PLOT_OK && info.npanel == 4);
+  const PlotPanelInfo *p = &info.panel[1];
+  ENSURE(strcmp(p->yname, "soil") == 0);
+  if (strcmp(p->yticks, "mars_simulant\nlete_sand\ndry_sand") != 0)
+    fprintf(stderr, "soil axis ticks: \"%s\"\n", p->yticks);
+  ENSURE(strcmp(p->yticks, "mars_simulant\nlete_sand\ndry_sand") == 0);
+  ENSURE_NEAR(p->ymin, 0, 0);
+  ENSURE_NEAR(p->ymax, 2, 0);
+  /* the numbers' axes keep numbers */
+  ENSURE(strcmp(info.panel[0].yticks, "0.100\n0.125\n0.150\n0.175\n0.200") == 0);
+  Image im = {0};
+  if (!rc && image_load(out, &im) == 0) {
+    /* the Pareto design (orange) leaves the soil axis at dry_sand, at its top, not at the
+     * bottom where pareto.csv's first name would number it */
+    ENSURE(nearest_colour(&im, p->left + 2, py_of(p, 2), 3, ORANGE) < 40);
+    ENSURE(nearest_colour(&im, p->left + 2, py_of(p, 0), 3, ORANGE) > 100);
+    image_free(&im);
+  }
+  /* --columns with the choice */
+  PlotOptions o = plot_options_default();
+  o.columns = "soil,mass_kg";
+  snprintf(out, sizeof out, "%s/parallel_columns.png", dir);
+  rc = plot_draw(PLOT_PARALLEL, dir, out, &o, &info, err, sizeof err);
+  ENSURE(rc == PLOT_OK && info.npanel == 2 && strcmp(info.panel[0].yticks, "mars_simulant\nlete_sand\ndry_sand") == 0);
+  /* a name search.json does not list */
+  char bad[1200];
+  snprintf(bad, sizeof bad, "%s/choices_unlisted", out_dir);
+  write_choice_search(bad, "3,1,0.12,clay,190,2,0,completed,\n");
+  snprintf(out, sizeof out, "%s/parallel.png", bad);
+  expect_fail(PLOT_PARALLEL, bad, out, NULL, PLOT_ERR_INPUT,
+              "evaluations.csv: line 5, column \"soil\": value \"clay\"",
+              "expected one of the values search.json lists (mars_simulant, lete_sand, dry_sand)");
+
+  /* a map over a radius and the soil: the soil's names under its rows, lete_sand infeasible */
+  char map[1200];
+  snprintf(map, sizeof map, "%s/choices_map", out_dir);
+  mkdir(map, 0777);
+  const char *rows = "wheel_radius,soil,mass_kg,feasible,on_front\n"
+                     "0.1,lete_sand,200,0,0\n0.2,lete_sand,210,0,0\n"
+                     "0.1,mars_simulant,220,1,1\n0.2,mars_simulant,230,1,0\n";
+  write_file(path_in(map, "map.csv"), rows);
+  unlink(path_in(map, "search.json")); /* of an earlier run */
+  snprintf(out, sizeof out, "%s/map.png", map);
+  o = plot_options_default();
+  o.color = "feasible";
+  /* without search.json: in the order the names first appear */
+  rc = plot_draw(PLOT_MAP, map, out, &o, &info, err, sizeof err);
+  if (rc) fprintf(stderr, "%s\n", err);
+  ENSURE(rc == PLOT_OK && info.npanel == 1);
+  ENSURE(strcmp(info.panel[0].yticks, "lete_sand\nmars_simulant") == 0);
+  /* with the map's search.json: in its order */
+  write_file(path_in(map, "search.json"),
+             "{\"kind\": \"map\", \"variables\": [{\"name\": \"wheel_radius\", \"min\": 0.1, \"max\": 0.2, \"points\": 2},\n"
+             " {\"name\": \"soil\", \"type\": \"choice\", \"values\": [\"mars_simulant\", \"lete_sand\"], \"points\": 2}],\n"
+             " \"objectives\": [{\"name\": \"mass_kg\", \"sense\": \"min\"}], \"constraints\": []}\n");
+  rc = plot_draw(PLOT_MAP, map, out, &o, &info, err, sizeof err);
+  if (rc) fprintf(stderr, "%s\n", err);
+  ENSURE(rc == PLOT_OK && info.npanel == 1);
+  p = &info.panel[0];
+  if (strcmp(p->yticks, "mars_simulant\nlete_sand") != 0) fprintf(stderr, "map soil ticks: \"%s\"\n", p->yticks);
+  ENSURE(strcmp(p->yticks, "mars_simulant\nlete_sand") == 0);
+  ENSURE_NEAR(p->ymin, -0.5, 1e-12);
+  ENSURE_NEAR(p->ymax, 1.5, 1e-12);
+  if (!rc && image_load(out, &im) == 0) {
+    const int grey[3] = {219, 219, 222}, green[3] = {140, 204, 179};
+    ENSURE(nearest_colour(&im, px_of(p, 0.12), py_of(p, 0.2), 0, green) < 4); /* mars_simulant */
+    ENSURE(nearest_colour(&im, px_of(p, 0.12), py_of(p, 1.2), 0, grey) < 4);  /* lete_sand */
+    image_free(&im);
+  }
+  /* --x soil: the names along the bottom */
+  o.x = "soil";
+  o.y = "wheel_radius";
+  rc = plot_draw(PLOT_MAP, map, out, &o, &info, err, sizeof err);
+  ENSURE(rc == PLOT_OK && strcmp(info.panel[0].xticks, "mars_simulant\nlete_sand") == 0);
+  return ENSURE_DONE();
+}
+
 int main(int argc, char **argv) {
   if (argc != 4) {
     fprintf(stderr, "usage: %s CASE DATA_DIR OUT_DIR\n", argv[0]);
@@ -504,6 +610,7 @@ int main(int argc, char **argv) {
   if (strcmp(c, "svg") == 0) return case_svg();
   if (strcmp(c, "bad_input") == 0) return case_bad_input();
   if (strcmp(c, "optim_dir") == 0) return case_optim_dir();
+  if (strcmp(c, "choices") == 0) return case_choices();
   fprintf(stderr, "unknown case %s\n", c);
   return EXIT_FAILURE;
 }
