@@ -228,29 +228,19 @@ double sim_rover_dt_max(const SimRover *rv, char *why, size_t why_size) {
                rv->wheel[w].name, m, SIM_CONTACT_STIFFNESS);
     }
   }
-  double share = rv->nwheel > 0 ? rv->mass_kg / rv->nwheel : 0;
   for (int j = 0; j < rv->njoint; j++) {
     const SimJoint *jt = &rv->joint[j];
     if (jt->type != SIM_JOINT_HINGE) continue;
     double J = sim_joint_inertia(rv, j);
     if (!(J > 0)) continue;
-    /* a wheel's speed loop turns the wheel with its share of the rover on the ground (in the
-     * air the loop is bounded to a deadbeat torque: run.c) */
-    double c = jt->damping, cs = jt->act == SIM_ACT_SPEED ? jt->act_kp : 0;
-    double Jg = J;
-    for (int w = 0; w < rv->nwheel; w++)
-      if (rv->wheel[w].joint == j) Jg = J + share * rv->wheel[w].radius_m * rv->wheel[w].radius_m;
     /* an explicit rate feedback c on inertia J is stable for h < 2 J / c, an explicit spring
-     * k for h < 2 sqrt(J / k) (the forward- and symplectic-Euler limits) */
+     * k for h < 2 sqrt(J / k) (the forward- and symplectic-Euler limits). The wheels' speed
+     * loops are ODE motor rows, solved with the step (run_control.c): no bound */
+    double c = jt->damping;
     if (c > 0 && DT_SAFETY * 2 * J / c < best) {
       best = DT_SAFETY * 2 * J / c;
       snprintf(what, sizeof what, "joint %s: damping %.3g N m s/rad on %.3g kg m^2, 2 J/c x %.1f",
                jt->name, c, J, DT_SAFETY);
-    }
-    if (cs > 0 && DT_SAFETY * 2 * Jg / cs < best) {
-      best = DT_SAFETY * 2 * Jg / cs;
-      snprintf(what, sizeof what, "joint %s: speed loop gain %.3g N m s/rad on %.3g kg m^2, 2 J/kp x %.1f",
-               jt->name, cs, Jg, DT_SAFETY);
     }
     if (jt->spring_k > 0 && DT_SAFETY * 2 * sqrt(J / jt->spring_k) < best) {
       best = DT_SAFETY * 2 * sqrt(J / jt->spring_k);

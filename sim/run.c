@@ -106,7 +106,6 @@ SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOp
   }
   sim_run_warm_up(run);
   sim_health_init(run);
-  for (int w = 0; w < rv->nwheel; w++) run->w_inertia[w] = sim_joint_inertia(rv, rv->wheel[w].joint);
   run->soil_wall_s = 0;
   run->ode_wall_s = 0;
   sim_run_write_header(run);
@@ -134,6 +133,22 @@ void sim_run_free(SimRun *run) {
 double sim_run_time(const SimRun *run) { return run->t; }
 const SimMetrics *sim_run_metrics(const SimRun *run) { return &run->m; }
 
+/* a stuck rover with a wheel pressed against a rigid face steeper than 60 deg, carrying load:
+ * a step higher than the axle, whose climb turns on the friction, the motors and, at its
+ * threshold, the step size and the contact model (README: The solver) */
+static void wall_note(const SimRun *run, char *out, size_t out_size) {
+  double up[3] = {-run->grav[0] / run->gmag, -run->grav[1] / run->gmag, -run->grav[2] / run->gmag};
+  for (int c = 0; c < run->ncontact; c++) {
+    int b = run->contact_body[c];
+    if (!run->is_wheel[b]) continue;
+    double ang = acos(fmax(-1, fmin(1, vec3_dot(run->contact_normal[c], up)))) / SIM_DEG;
+    if (ang < 60 || !(fabs(vec3_dot(run->contact_fb[c].f1, run->contact_normal[c])) > 1.0)) continue;
+    snprintf(out, out_size, "; wheel %s is against a wall (contact normal %.0f deg from vertical)",
+             run->rv->wheel[run->wheel_of[b]].name, ang);
+    return;
+  }
+}
+
 static SimOutcome run_step(SimRun *run) {
   const SimScenario *sc = run->sc;
   const SimRover *rv = run->rv;
@@ -152,6 +167,7 @@ static SimOutcome run_step(SimRun *run) {
   double t_ode = sim_run_now_s();
   sim_run_world_step(run, h);
   run->ode_wall_s += sim_run_now_s() - t_ode;
+  sim_run_motor_feedback(run);
   run->t += h;
   run->m.steps++;
   if (run->hf) {
@@ -263,8 +279,9 @@ static SimOutcome run_step(SimRun *run) {
       double made = run->progress_m - before;
       double want = sc->stuck_fraction * sc->speed_m_s * win * run->hist_dt;
       if (made < want) {
-        snprintf(why, sizeof why, "made %.3f m in the last %.1f s (needs %.3f m)", made,
-                 win * run->hist_dt, want);
+        int n = snprintf(why, sizeof why, "made %.3f m in the last %.1f s (needs %.3f m)", made,
+                         win * run->hist_dt, want);
+        wall_note(run, why + n, sizeof why - (size_t)n);
         return sim_run_finish(run, SIM_STUCK, why);
       }
     }

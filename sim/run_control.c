@@ -14,6 +14,9 @@ double sim_run_speed_command(const SimRun *run) {
   return sc->speed_m_s;
 }
 
+/* the share of the stall torque below which a motor row goes to the solver unbounded */
+#define MOTOR_UNBOUNDED_SHARE 0.5
+
 /* actuators and passive spring-dampers, before the solver */
 void sim_run_apply_controls(SimRun *run) {
   const SimRover *rv = run->rv;
@@ -22,40 +25,36 @@ void sim_run_apply_controls(SimRun *run) {
     const SimJoint *j = &rv->joint[rv->wheel[w].joint];
     dJointID id = run->joint[rv->wheel[w].joint];
     /* a PI speed loop on the wheel's rate relative to its carrier, bounded by the motor's
-     * torque-speed curve: linear from the stall torque to zero at the no-load speed when
-     * motoring, the stall torque when braking. The integral stops growing while the
-     * torque is saturated (anti-windup, below). The torque is applied to the wheel and, reversed,
-     * to its carrier; it is exactly the torque the power metric integrates. */
+     * torque-speed line (the stall torque at rest, zero at the no-load speed, braking beyond
+     * it) and by the stall torque when braking. Both are ODE's motor row, solved with the
+     * step: the torque is the one at the rate the wheel ends the step with. An explicit loop
+     * (the torque from the rate the step starts with) chatters where a wheel turns only its
+     * own inertia, slipping on rigid ground or in the air: h kp > 2 J and h stall / (w0 J)
+     * > 2 for exomars at 5 ms, and a rear wheel pushing the rover up a wall alternated full
+     * and no torque each step, so that the climb failed at 5 ms and succeeded at 4 ms.
+     *   The loop, kp (w_cmd - w) + I, is a row at the velocity w_cmd + I / kp with CFM 1 / kp
+     * (ODE's row: J v = vel - CFM lambda, lambda the torque); the line, (stall / w0) (w0 - w),
+     * a row at w0 with CFM w0 / stall. Whichever asks the lesser torque at the rate now is the
+     * row, its magnitude bounded by the stall torque; past the no-load speed, none. */
     double w_cmd = v_cmd / rv->wheel[w].radius_m;
     if (w_cmd > j->act_speed_rad_s) w_cmd = j->act_speed_rad_s;
-    double omega = dJointGetHingeAngleRate(id);
-    double e = w_cmd - omega;
-    double tau = j->act_kp * e + run->w_integral[w] + j->act_ki * e * run->dt;
-    double lim = j->act_torque_Nm;
-    if (tau * omega > 0) lim *= fmax(0.0, 1.0 - fabs(omega) / j->act_speed_rad_s);
-    /* conditional integration: the integral grows while the torque is within its limit, and
-     * while saturated only in the direction that brings it back (else a wheel over-sped past
-     * the no-load speed, where the limit is 0, would hold a wound-up integral for ever) */
-    double di = j->act_ki * e * run->dt;
-    if (tau > lim) {
-      tau = lim;
-      if (e < 0) run->w_integral[w] += di;
-    } else if (tau < -lim) {
-      tau = -lim;
-      if (e > 0) run->w_integral[w] += di;
-    } else {
-      run->w_integral[w] += di;
-    }
-    /* a wheel off the ground turns only its own inertia J: the explicit loop would overshoot
-     * for h kp > 2 J (exomars: 5.7 at 5 ms) and chatter between the torque limits. There the
-     * torque is bounded by the one that cancels the speed error within the step, J |e| / h */
-    if (run->m.steps > 0 && run->w_contact[w] == SIM_CONTACT_NONE) {
-      double dead = run->w_inertia[w] * fabs(e) / run->dt;
-      if (tau > dead) tau = dead;
-      if (tau < -dead) tau = -dead;
-    }
-    run->w_cmd_torque[w] = tau;
-    dJointAddHingeTorque(id, tau);
+    double omega = dJointGetHingeAngleRate(id), I = run->w_integral[w];
+    double kp = j->act_kp, stall = j->act_torque_Nm, w0 = j->act_speed_rad_s;
+    double tau = kp * (w_cmd - omega) + I, s = tau >= 0 ? 1.0 : -1.0;
+    double line = stall * (1.0 - s * omega / w0); /* the line along s at the rate now */
+    run->w_on_line[w] = s * tau > fmin(stall, line) ? (int)s : 0;
+    dJointSetHingeParam(id, dParamVel, run->w_on_line[w] ? s * w0 : w_cmd + I / kp);
+    dJointSetHingeParam(id, dParamCFM, run->w_on_line[w] ? w0 / stall : 1.0 / kp);
+    /* past the no-load speed the motor gives no torque along s (no row). A row whose torque
+     * now is well within the stall torque goes to the solver unbounded: ODE's direct solver
+     * factors unbounded rows with the joints at once, where each bounded one costs a pass over
+     * the factorization (six bounded motor rows made a step ~25 % dearer). A step whose
+     * unbounded row ends beyond the bound is taken again with the bounds (run_world.c) */
+    double ask = run->w_on_line[w] ? fabs(line) : fabs(tau);
+    run->w_fmax[w] = run->w_on_line[w] && line <= 0 ? 0.0 : stall;
+    run->w_unbounded[w] = run->w_fmax[w] > 0 && ask <= MOTOR_UNBOUNDED_SHARE * stall;
+    dJointSetHingeParam(id, dParamFMax, run->w_unbounded[w] ? dInfinity : run->w_fmax[w]);
+    run->w_cmd_rate[w] = w_cmd;
   }
   for (int i = 0; i < rv->njoint; i++) {
     const SimJoint *j = &rv->joint[i];
@@ -75,5 +74,53 @@ void sim_run_apply_controls(SimRun *run) {
                    j->damping * dJointGetHingeAngleRate(id);
       dJointAddHingeTorque(id, tau);
     }
+  }
+}
+
+/* the joint's torque on wheel w (the hinge's first body) about its axle after a step: the motor
+ * row's; the hinge's other rows act across the axle or through the wheel's centre */
+static double axle_torque(const SimRun *run, int w) {
+  int ji = run->rv->wheel[w].joint;
+  double ax[3];
+  sim_run_hinge_axis(run, ji, ax);
+  const dJointFeedback *fb = &run->joint_fb[ji];
+  return ax[0] * fb->t1[0] + ax[1] * fb->t1[1] + ax[2] * fb->t1[2];
+}
+
+/* after the step: the torque each wheel's motor row applied, and the loop's integral. The
+ * integral grows while the torque is within its bounds, and while bounded only in the
+ * direction that brings it back (anti-windup) */
+void sim_run_motor_feedback(SimRun *run) {
+  const SimRover *rv = run->rv;
+  for (int w = 0; w < rv->nwheel; w++) {
+    int ji = rv->wheel[w].joint;
+    const SimJoint *j = &rv->joint[ji];
+    double tau = axle_torque(run, w);
+    run->w_torque[w] = tau;
+    double e = run->w_cmd_rate[w] - dJointGetHingeAngleRate(run->joint[ji]);
+    double di = j->act_ki * e * run->dt;
+    int bound = run->w_on_line[w]; /* the direction the torque is bounded in, or 0 */
+    if (fabs(tau) >= (1.0 - 1e-9) * j->act_torque_Nm) bound = tau > 0 ? 1 : -1;
+    if (bound == 0 || (bound > 0 ? e < 0 : e > 0)) run->w_integral[w] += di;
+  }
+}
+
+/* 1 when a motor row that went to the solver unbounded applied more than its bound */
+int sim_run_motor_overrun(const SimRun *run) {
+  const SimRover *rv = run->rv;
+  for (int w = 0; w < rv->nwheel; w++) {
+    if (!run->w_unbounded[w]) continue;
+    if (fabs(axle_torque(run, w)) > run->w_fmax[w]) return 1;
+  }
+  return 0;
+}
+
+/* every motor row bounded, for a step taken again */
+void sim_run_bound_motors(SimRun *run) {
+  const SimRover *rv = run->rv;
+  for (int w = 0; w < rv->nwheel; w++) {
+    if (!run->w_unbounded[w]) continue;
+    dJointSetHingeParam(run->joint[rv->wheel[w].joint], dParamFMax, run->w_fmax[w]);
+    run->w_unbounded[w] = 0;
   }
 }

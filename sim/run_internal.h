@@ -88,8 +88,10 @@ typedef struct SimRun {
   double w_fx[SIM_MAX_WHEELS];     /* ground tangential force along the wheel heading [N] */
   double w_slip[SIM_MAX_WHEELS];
   double w_integral[SIM_MAX_WHEELS];   /* speed loop integral term [N m] */
-  double w_inertia[SIM_MAX_WHEELS];    /* the wheel's own inertia about its axle [kg m^2] */
-  double w_cmd_torque[SIM_MAX_WHEELS]; /* torque the controller applies this step [N m] */
+  double w_cmd_rate[SIM_MAX_WHEELS];   /* speed the loop commands this step [rad/s] */
+  int w_on_line[SIM_MAX_WHEELS]; /* the motor row is the torque-speed line this step: +-1 its sense, else 0 */
+  double w_fmax[SIM_MAX_WHEELS]; /* the motor row's torque bound this step [N m] */
+  int w_unbounded[SIM_MAX_WHEELS]; /* the row went to the solver without its bound */
   int w_contact[SIM_MAX_WHEELS];
   int w_contact_prev[SIM_MAX_WHEELS]; /* the state the previous step ended in */
   double w_sinkage[SIM_MAX_WHEELS]; /* below the virgin surface [m] */
@@ -179,6 +181,9 @@ int sim_run_build_stones(SimRun *run, char *err, size_t err_size);
 /* run_control.c: the speed command and the actuators */
 double sim_run_speed_command(const SimRun *run);
 void sim_run_apply_controls(SimRun *run);
+void sim_run_motor_feedback(SimRun *run);
+int sim_run_motor_overrun(const SimRun *run);
+void sim_run_bound_motors(SimRun *run);
 
 /* run_contacts.c: the contacts of the coming step */
 void sim_run_collide(SimRun *run);

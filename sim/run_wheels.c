@@ -14,8 +14,6 @@ void sim_run_read_wheels(SimRun *run) {
     int ji = rv->wheel[w].joint, bi = rv->wheel[w].body;
     double ax[3];
     sim_run_hinge_axis(run, ji, ax);
-    /* the torque the motor applied on the wheel this step (and its reaction on the carrier) */
-    run->w_torque[w] = run->w_cmd_torque[w];
     run->w_omega[w] = dJointGetHingeAngleRate(run->joint[ji]);
     run->w_fz[w] = 0;
     run->w_fx[w] = 0;

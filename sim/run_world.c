@@ -313,15 +313,9 @@ static void ode_message(int num, const char *msg, va_list ap) {
   fputc('\n', stderr);
 }
 
-/* one step of ODE's solver: the direct LCP solver, or QuickStep's iterations. A direct solve
- * that fails (a degenerate set of contact rows, rare: once in step_down's drop) is taken again
- * from the same state, forces included, by QuickStep; metrics count these steps. */
-void sim_run_world_step(SimRun *run, double h) {
-  if (!run->sc->solver_direct) {
-    dWorldQuickStep(run->world, h);
-    return;
-  }
-  dReal st[SIM_MAX_BODIES][19];
+typedef dReal SolidState[SIM_MAX_BODIES][19];
+
+static void save_state(const SimRun *run, SolidState st) {
   for (int i = 0; i < run->nsolid; i++) {
     dBodyID b = run->solid[i];
     memcpy(st[i], dBodyGetPosition(b), 3 * sizeof(dReal));
@@ -331,12 +325,9 @@ void sim_run_world_step(SimRun *run, double h) {
     memcpy(st[i] + 13, dBodyGetForce(b), 3 * sizeof(dReal));
     memcpy(st[i] + 16, dBodyGetTorque(b), 3 * sizeof(dReal));
   }
-  dMessageFunction *old = dGetMessageHandler();
-  dSetMessageHandler(ode_message);
-  lcp_failed = 0;
-  dWorldStep(run->world, h);
-  dSetMessageHandler(old);
-  if (!lcp_failed) return;
+}
+
+static void restore_state(SimRun *run, SolidState st) {
   for (int i = 0; i < run->nsolid; i++) {
     dBodyID b = run->solid[i];
     dBodySetPosition(b, st[i][0], st[i][1], st[i][2]);
@@ -346,8 +337,37 @@ void sim_run_world_step(SimRun *run, double h) {
     dBodySetForce(b, st[i][13], st[i][14], st[i][15]);
     dBodySetTorque(b, st[i][16], st[i][17], st[i][18]);
   }
+}
+
+/* one solve: the direct LCP solver, or QuickStep's iterations. A direct solve that fails (a
+ * degenerate set of contact rows, rare: once in step_down's drop) is taken again from the same
+ * state, forces included, by QuickStep; metrics count these steps. */
+static void solve(SimRun *run, double h, SolidState st) {
+  if (!run->sc->solver_direct) {
+    dWorldQuickStep(run->world, h);
+    return;
+  }
+  dMessageFunction *old = dGetMessageHandler();
+  dSetMessageHandler(ode_message);
+  lcp_failed = 0;
+  dWorldStep(run->world, h);
+  dSetMessageHandler(old);
+  if (!lcp_failed) return;
+  restore_state(run, st);
   dWorldQuickStep(run->world, h);
   run->m.solver_fallbacks++;
+}
+
+/* one step of ODE's solver. Motor rows go to it unbounded where their torque is well within
+ * the motor's (run_control.c); a step where one ends beyond is taken again with the bounds */
+void sim_run_world_step(SimRun *run, double h) {
+  SolidState st;
+  save_state(run, st);
+  solve(run, h, st);
+  if (!sim_run_motor_overrun(run)) return;
+  restore_state(run, st);
+  sim_run_bound_motors(run);
+  solve(run, h, st);
 }
 
 /* ODE sizes its step arenas and threading job lists on the first step. Reserve generously and
@@ -360,14 +380,8 @@ void sim_run_warm_up(SimRun *run) {
   policy.reserve_factor = 1.5f;
   policy.reserve_minimum = 4u << 20; /* bytes: a rover with hundreds of contacts fits */
   dWorldSetStepMemoryReservationPolicy(run->world, &policy);
-  dReal pos[SIM_MAX_BODIES][3], quat[SIM_MAX_BODIES][4], v[SIM_MAX_BODIES][3],
-      w[SIM_MAX_BODIES][3];
-  for (int i = 0; i < run->nsolid; i++) {
-    memcpy(pos[i], dBodyGetPosition(run->solid[i]), sizeof pos[i]);
-    memcpy(quat[i], dBodyGetQuaternion(run->solid[i]), sizeof quat[i]);
-    memcpy(v[i], dBodyGetLinearVel(run->solid[i]), sizeof v[i]);
-    memcpy(w[i], dBodyGetAngularVel(run->solid[i]), sizeof w[i]);
-  }
+  SolidState st;
+  save_state(run, st);
   sim_run_collide(run);
   sim_run_world_step(run, run->dt);
   /* the contact group's arenas too: as many contact joints as a step may ever create */
@@ -377,11 +391,8 @@ void sim_run_warm_up(SimRun *run) {
   for (int i = 0; i < SIM_MAX_CONTACTS; i++) dJointCreateContact(run->world, run->contact_group, &c);
   dJointGroupEmpty(run->contact_group);
   run->ncontact = 0;
+  restore_state(run, st);
   for (int i = 0; i < run->nsolid; i++) {
-    dBodySetPosition(run->solid[i], pos[i][0], pos[i][1], pos[i][2]);
-    dBodySetQuaternion(run->solid[i], quat[i]);
-    dBodySetLinearVel(run->solid[i], v[i][0], v[i][1], v[i][2]);
-    dBodySetAngularVel(run->solid[i], w[i][0], w[i][1], w[i][2]);
     dBodySetForce(run->solid[i], 0, 0, 0);
     dBodySetTorque(run->solid[i], 0, 0, 0);
   }
