@@ -72,8 +72,13 @@ static void add_contact(SimRun *run, int b, const dContactGeom *cg, double mu, i
       c.surface.slip1 = rim / CONTACT_SLIP_STIFFNESS;
     }
   }
-  c.surface.soft_erp = h * CONTACT_STIFFNESS / (h * CONTACT_STIFFNESS + CONTACT_DAMPING);
-  c.surface.soft_cfm = 1.0 / (h * CONTACT_STIFFNESS + CONTACT_DAMPING);
+  /* ERP = h k / (h k + c'), CFM = 1 / (h k + c') make ODE's row the spring-damper integrated
+   * implicitly: the spring's force at the end of the step, -k (x + h v), adds h k to the
+   * damping. c' = c - h k keeps the contact's damping at c whatever the step: with c' = c,
+   * 1.9e3 N s/m at 5 ms, exomars was stuck at a 0.25 m step it climbed at 4 ms and finer */
+  double hk = h * CONTACT_STIFFNESS, cd = fmax(CONTACT_DAMPING - hk, 0.0);
+  c.surface.soft_erp = hk / (hk + cd);
+  c.surface.soft_cfm = 1.0 / (hk + cd);
   dJointID cj = dJointCreateContact(run->world, run->contact_group, &c);
   dJointAttach(cj, run->body[b], 0);
   int ci = run->ncontact++;

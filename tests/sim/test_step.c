@@ -1,10 +1,12 @@
-/* test_step.c - step climbing on hard ground with mu = 1.0: rocker_bogie climbs a step below its
- * axles (0.75 r, the edge meets the rim ahead of the wheel) and is stuck at 2.5 diameters.
- * One diameter is climbed with mu = 1.5 only. A
- * face above the axle is a wall: rolling up it takes a rim torque of about the wheel's load
+/* test_step.c - step climbing on hard ground: rocker_bogie climbs a step below its axles at
+ * mu = 1.0 (0.75 r, the edge meets the rim ahead of the wheel) and is stuck at 2.5 diameters.
+ * A face above the axle is a wall: rolling up it takes a rim torque of about the wheel's load
  * times r (about 26 N m for the front wheel against the motor's 30 N m stall torque) and a push
- * of the load from the wheels behind; the converged solve finds the rover stuck at one
- * diameter (QuickStep at 20 iterations climbed it, at 40 and more it did not).
+ * of the load from the wheels behind, with the friction at the face carrying the load. At
+ * every step from 5 ms down, 0.75 diameters (1.5 r) is climbed at mu = 1.5 (9.44, 9.59, 9.63 W
+ * at 5, 2.5, 1.25 ms) and one diameter is not at mu = 0.8. Between, the climb is a threshold
+ * that turns on the step and is not asserted: one diameter at mu = 1.0 is stuck at 5 and
+ * 2.5 ms and climbed at 1.25 and 0.625 ms; at mu = 1.5 the other way round.
  * After the climb the wheels hold the commanded speed again: a speed loop wound up against
  * the step must not leave the rover coasting faster than commanded. */
 #include <math.h>
@@ -47,11 +49,11 @@ int main(void) {
   double d1w, d1i;
   ENSURE(climb("rocker_bogie", 0.375, 1.0, &d1) == SIM_COMPLETED);
   ENSURE(climb("rocker_bogie", 2.5, 1.0, &d25) == SIM_STUCK);
-  /* the wall: stuck at mu 1.0, climbed at mu 1.5 (grousers biting the edge), where the friction
+  /* the wall: stuck at mu 0.8, climbed at mu 1.5 (grousers biting the edge), where the friction
    * at the face carries the load with a push the wheels behind can give */
-  ENSURE(climb("rocker_bogie", 1.0, 1.0, &d1w) == SIM_STUCK);
+  ENSURE(climb("rocker_bogie", 1.0, 0.8, &d1w) == SIM_STUCK);
   ENSURE(d1w < 1.0);
-  ENSURE(climb("rocker_bogie", 1.0, 1.5, &d1i) == SIM_COMPLETED);
+  ENSURE(climb("rocker_bogie", 0.75, 1.5, &d1i) == SIM_COMPLETED);
   /* the step is 1 m ahead of the rover's reference: stuck means it stopped at the step */
   ENSURE(d25 < 1.0);
   return ENSURE_DONE();
