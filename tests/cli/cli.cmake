@@ -377,7 +377,7 @@ add_test(NAME cli_speed_beyond_motors COMMAND ${ROVERLAB_CLI_EXPECT} 2
   -- sim flat_hard --speed 5 ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/speed_beyond_motors)
 add_test(NAME cli_set_speed_beyond_motors COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "--set speed=0.2:" "expected at most the motors' top speed 0.13 m/s" "rover family rocker_bogie"
-  -- sim plane_step --set speed=0.2 ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/set_speed_beyond_motors)
+  -- sim plane_step --rover rocker_bogie --set speed=0.2 ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/set_speed_beyond_motors)
 # a scenario that writes its speed as a number takes --set speed like --speed
 add_test(NAME cli_set_speed_fixed_scenario COMMAND ${ROVERLAB_CLI_EXPECT} 0
   "exomars on flat_soft:" "telemetry.csv" "metrics.json"

@@ -24,17 +24,18 @@ typedef struct Result {
 } Result;
 
 /* plane_step's 0.25 m step is above both rovers' axles: the wheel meets a wall, and rolling
- * up it takes about the rim torque and the push the rover has at a friction of 1 (test_step),
- * so the outcome there is on a knife's edge. The sweep climbs a 0.1 m step, below the axles
- * (the edge meets the rim ahead of the wheel) */
-static SimScenario *scenario(const char *name) {
+ * up it takes about the rim torque and the push the rover has at a friction of 1 (test_step).
+ * exomars, the scenario's rover, climbs it at every step (10.3 / 10.5 / 10.7 W at 5 / 2.5 /
+ * 1.25 ms); for rocker_bogie it is a threshold (stuck at 5 and 2.5 ms, climbed at 1.25 ms), and
+ * its sweep climbs a 0.1 m step, below the axles (the edge meets the rim ahead of the wheel) */
+static SimScenario *scenario(const char *rover, const char *name) {
   SimOverride low = {"step_height", 0.1};
-  int step = strcmp(name, "plane_step") == 0;
+  int step = strcmp(name, "plane_step") == 0 && strcmp(rover, "rocker_bogie") == 0;
   return tu_scenario(name, step ? &low : NULL, step);
 }
 
 static Result run_at(const char *rover, const char *name, double dt) {
-  SimScenario *sc = scenario(name);
+  SimScenario *sc = scenario(rover, name);
   SimRover *rv = tu_rover(rover, NULL, 0);
   SimSoilSet *ss = tu_soils(sc, 0);
   if (dt > 0) sc->dt_s = dt;
@@ -95,7 +96,7 @@ static void print(const char *tag, double dt, const Result *r) {
 }
 
 static void sweep(const char *rover, const char *name) {
-  SimScenario *sc = scenario(name);
+  SimScenario *sc = scenario(rover, name);
   SimRover *rv = tu_rover(rover, NULL, 0);
   double dt0 = sc->dt_s, dtmax = sim_rover_dt_max(rv, NULL, 0);
   sim_rover_free(rv);
