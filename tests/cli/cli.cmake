@@ -450,3 +450,7 @@ add_test(NAME cli_scenario_bad_solver COMMAND ${ROVERLAB_CLI_EXPECT} 2
 add_test(NAME cli_sim_bad_solver_flag COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "--solver \"quick\"" "expected direct or iterative"
   -- sim flat_hard --solver quick --out ${CMAKE_BINARY_DIR}/cli_out/bad_solver_flag)
+# a rover stuck at a wall says so: rocker_bogie against the 0.25 m step (1.9 radii) at mu 1
+add_test(NAME cli_stuck_at_wall COMMAND ${ROVERLAB_CLI_EXPECT} 0
+  "rocker_bogie on plane_step: stuck (made" "wheel fl is against a wall (contact normal 90 deg from vertical)"
+  -- sim plane_step --rover rocker_bogie ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/stuck_at_wall)
