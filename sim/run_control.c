@@ -79,7 +79,7 @@ void sim_run_apply_controls(SimRun *run) {
 
 /* the joint's torque on wheel w (the hinge's first body) about its axle after a step: the motor
  * row's; the hinge's other rows act across the axle or through the wheel's centre */
-static double axle_torque(const SimRun *run, int w) {
+double sim_run_axle_torque(const SimRun *run, int w) {
   int ji = run->rv->wheel[w].joint;
   double ax[3];
   sim_run_hinge_axis(run, ji, ax);
@@ -95,7 +95,7 @@ void sim_run_motor_feedback(SimRun *run) {
   for (int w = 0; w < rv->nwheel; w++) {
     int ji = rv->wheel[w].joint;
     const SimJoint *j = &rv->joint[ji];
-    double tau = axle_torque(run, w);
+    double tau = sim_run_axle_torque(run, w);
     run->w_torque[w] = tau;
     double e = run->w_cmd_rate[w] - dJointGetHingeAngleRate(run->joint[ji]);
     double di = j->act_ki * e * run->dt;
@@ -110,7 +110,7 @@ int sim_run_motor_overrun(const SimRun *run) {
   const SimRover *rv = run->rv;
   for (int w = 0; w < rv->nwheel; w++) {
     if (!run->w_unbounded[w]) continue;
-    if (fabs(axle_torque(run, w)) > run->w_fmax[w]) return 1;
+    if (fabs(sim_run_axle_torque(run, w)) > run->w_fmax[w]) return 1;
   }
   return 0;
 }

@@ -182,6 +182,7 @@ int sim_run_build_stones(SimRun *run, char *err, size_t err_size);
 double sim_run_speed_command(const SimRun *run);
 void sim_run_apply_controls(SimRun *run);
 void sim_run_motor_feedback(SimRun *run);
+double sim_run_axle_torque(const SimRun *run, int w);
 int sim_run_motor_overrun(const SimRun *run);
 void sim_run_bound_motors(SimRun *run);
 

@@ -14,15 +14,6 @@
 #include "run_internal.h"
 #include "testutil.h"
 
-/* the axle torque the joint applied on wheel w in the last step */
-static double axle_torque(const SimRun *run, int w) {
-  int ji = run->rv->wheel[w].joint;
-  double ax[3];
-  sim_run_hinge_axis(run, ji, ax);
-  const dJointFeedback *fb = &run->joint_fb[ji];
-  return ax[0] * fb->t1[0] + ax[1] * fb->t1[1] + ax[2] * fb->t1[2];
-}
-
 static void no_chatter(void) {
   SimRover *rv = tu_rover("exomars", NULL, 0);
   SimScenario *sc = tu_scenario("plane_step", NULL, 0);
@@ -70,7 +61,7 @@ static void bound_enforced(void) {
   run->w_fmax[0] = 2.0;
   sim_run_collide(run);
   sim_run_world_step(run, run->dt);
-  double tau = axle_torque(run, 0);
+  double tau = sim_run_axle_torque(run, 0);
   printf("unbounded row asking for 20 rad/s, bound 2 N m: %.6f N m, bounded again: %d\n", tau,
          !run->w_unbounded[0]);
   ENSURE(!run->w_unbounded[0]);
