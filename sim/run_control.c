@@ -25,13 +25,13 @@ void sim_run_apply_controls(SimRun *run) {
     const SimJoint *j = &rv->joint[rv->wheel[w].joint];
     dJointID id = run->joint[rv->wheel[w].joint];
     /* a PI speed loop on the wheel's rate relative to its carrier, bounded by the motor's
-     * torque-speed line (the stall torque at rest, zero at the no-load speed, braking beyond
-     * it) and by the stall torque when braking. Both are ODE's motor row, solved with the
+     * torque-speed line when motoring (the stall torque at rest, none from the no-load speed
+     * on) and by the stall torque when braking. Both are ODE's motor row, solved with the
      * step: the torque is the one at the rate the wheel ends the step with. An explicit loop
      * (the torque from the rate the step starts with) chatters where a wheel turns only its
      * own inertia, slipping on rigid ground or in the air: h kp > 2 J and h stall / (w0 J)
-     * > 2 for exomars at 5 ms, and a rear wheel pushing the rover up a wall alternated full
-     * and no torque each step, so that the climb failed at 5 ms and succeeded at 4 ms.
+     * > 2 for exomars at 5 ms. Up plane_step's wall its rear wheels alternated between
+     * 44.5 N m and none each step, 3,049 reversals in 40 s against 4 now (test_motor).
      *   The loop, kp (w_cmd - w) + I, is a row at the velocity w_cmd + I / kp with CFM 1 / kp
      * (ODE's row: J v = vel - CFM lambda, lambda the torque); the line, (stall / w0) (w0 - w),
      * a row at w0 with CFM w0 / stall. Whichever asks the lesser torque at the rate now is the
