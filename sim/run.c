@@ -68,6 +68,7 @@ SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOp
   }
   sim_run_start_transform(run);
   sim_run_build_ground(run);
+  sim_run_rim_table(run);
   if (sim_run_build_stones(run, err, err_size)) {
     sim_run_free(run);
     return NULL;

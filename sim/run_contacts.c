@@ -115,6 +115,16 @@ static void stone_near(void *data, dGeomID a, dGeomID b) {
  * two planes per cell under the wheel) for what, at a wheel's scale of a smooth relief, is
  * the same contact. Cells of soft soil are left to terra. */
 #define RIM_STEP_DEG 10.0
+
+/* the sampled arc's cosines and sines, from -70 to 70 deg from the downward direction */
+void sim_run_rim_table(SimRun *run) {
+  for (int q = 0; q < SIM_RIM_SAMPLES; q++) {
+    double th = (-70.0 + RIM_STEP_DEG * q) * SIM_DEG;
+    run->rim_cs[q][0] = cos(th);
+    run->rim_cs[q][1] = sin(th);
+  }
+}
+
 static void rigid_wheel_contacts(SimRun *run, int b, int w) {
   const SimWheel *wh = &run->rv->wheel[w];
   const TerraHeightfield *hf = run->hf;
@@ -138,8 +148,8 @@ static void rigid_wheel_contacts(SimRun *run, int b, int w) {
     double y = (s == 0 ? -0.5 : 0.5) * b_m;
     double best = 0, bp[3] = {0, 0, 0};
     const TerraSoilTableEntry *se = NULL;
-    for (double th = -70; th <= 70.0001; th += RIM_STEP_DEG) {
-      double ct = cos(th * SIM_DEG), st = sin(th * SIM_DEG), p[3];
+    for (int q = 0; q < SIM_RIM_SAMPLES; q++) {
+      double ct = run->rim_cs[q][0], st = run->rim_cs[q][1], p[3];
       for (int k = 0; k < 3; k++) p[k] = c[k] + y * a[k] + r * (ct * dn[k] + st * fw[k]);
       double gap = terra_hf_height(hf, p[0], p[1]) - p[2];
       if (!(gap > best)) continue;
@@ -181,7 +191,10 @@ static int clear_of_grid(const TerraHeightfield *hf, const dReal aabb[6]) {
   if (j1 > hf->ny - 1) j1 = hf->ny - 1;
   double top = -1e30;
   for (int j = j0; j <= j1; j++)
-    for (int i = i0; i <= i1; i++) top = fmax(top, hf->h[(size_t)j * hf->nx + i]);
+    for (int i = i0; i <= i1; i++) {
+      double h = hf->h[(size_t)j * hf->nx + i];
+      if (h > top) top = h; /* heights are finite: fmax's NaN rules are a call per node */
+    }
   return aabb[4] > top + CLEAR_MARGIN_M; /* no nodes under the box: top stays -1e30 */
 }
 

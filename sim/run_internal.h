@@ -14,6 +14,7 @@
 #define SIM_MAX_CONTACTS 512
 /* rigid contact stiffness per contact point [N/m] (run_contacts.c; the step bound follows from it) */
 #define SIM_CONTACT_STIFFNESS 1.0e5
+#define SIM_RIM_SAMPLES 15 /* points on a rigid wheel's lower rim arc, every 10 deg over 140 deg */
 #define SIM_PROGRESS_HISTORY 1024
 /* degrees to radians */
 #define SIM_DEG (M_PI / 180.0)
@@ -64,6 +65,7 @@ typedef struct SimRun {
 
   dHeightfieldDataID hf_data;        /* ODE's heightfield over the grid, when relief needs it */
   double hf_top;                     /* its highest node at the start [m] */
+  double rim_cs[SIM_RIM_SAMPLES][2]; /* a rigid wheel's sampled rim arc: cos, sin (run_contacts.c) */
   int grid_has_rigid;                /* some node of the grid is rigid ground */
   /* stones: convex geoms in their own space (broad phase) */
   TerraStone *stones;
@@ -188,6 +190,7 @@ void sim_run_bound_motors(SimRun *run);
 
 /* run_contacts.c: the contacts of the coming step */
 void sim_run_collide(SimRun *run);
+void sim_run_rim_table(SimRun *run);
 
 /* run_wheels.c: each wheel after the solver */
 void sim_run_read_wheels(SimRun *run);
