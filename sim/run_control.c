@@ -87,16 +87,15 @@ double sim_run_axle_torque(const SimRun *run, int w) {
   return ax[0] * fb->t1[0] + ax[1] * fb->t1[1] + ax[2] * fb->t1[2];
 }
 
-/* after the step: the torque each wheel's motor row applied, and the loop's integral. The
- * integral grows while the torque is within its bounds, and while bounded only in the
- * direction that brings it back (anti-windup) */
+/* after the step: the loop's integral from the torque the motor row applied (read by
+ * sim_run_read_motors). It grows while the torque is within its bounds, and while bounded only
+ * in the direction that brings it back (anti-windup) */
 void sim_run_motor_feedback(SimRun *run) {
   const SimRover *rv = run->rv;
   for (int w = 0; w < rv->nwheel; w++) {
     int ji = rv->wheel[w].joint;
     const SimJoint *j = &rv->joint[ji];
-    double tau = sim_run_axle_torque(run, w);
-    run->w_torque[w] = tau;
+    double tau = run->w_torque[w];
     double e = run->w_cmd_rate[w] - dJointGetHingeAngleRate(run->joint[ji]);
     double di = j->act_ki * e * run->dt;
     int bound = run->w_on_line[w]; /* the direction the torque is bounded in, or 0 */
@@ -105,14 +104,16 @@ void sim_run_motor_feedback(SimRun *run) {
   }
 }
 
-/* 1 when a motor row that went to the solver unbounded applied more than its bound */
-int sim_run_motor_overrun(const SimRun *run) {
+/* after a solve: the torque each wheel's motor row applied, into w_torque; 1 when a row that
+ * went to the solver unbounded applied more than its bound */
+int sim_run_read_motors(SimRun *run) {
   const SimRover *rv = run->rv;
+  int over = 0;
   for (int w = 0; w < rv->nwheel; w++) {
-    if (!run->w_unbounded[w]) continue;
-    if (fabs(sim_run_axle_torque(run, w)) > run->w_fmax[w]) return 1;
+    run->w_torque[w] = sim_run_axle_torque(run, w);
+    if (run->w_unbounded[w] && fabs(run->w_torque[w]) > run->w_fmax[w]) over = 1;
   }
-  return 0;
+  return over;
 }
 
 /* every motor row bounded, for a step taken again */

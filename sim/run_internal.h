@@ -185,7 +185,7 @@ double sim_run_speed_command(const SimRun *run);
 void sim_run_apply_controls(SimRun *run);
 void sim_run_motor_feedback(SimRun *run);
 double sim_run_axle_torque(const SimRun *run, int w);
-int sim_run_motor_overrun(const SimRun *run);
+int sim_run_read_motors(SimRun *run);
 void sim_run_bound_motors(SimRun *run);
 
 /* run_contacts.c: the contacts of the coming step */

@@ -358,16 +358,18 @@ static void solve(SimRun *run, double h, SolidState st) {
   run->m.solver_fallbacks++;
 }
 
-/* one step of ODE's solver. Motor rows go to it unbounded where their torque is well within
- * the motor's (run_control.c); a step where one ends beyond is taken again with the bounds */
+/* one step of ODE's solver, and the torque each motor row applied. Motor rows go to it
+ * unbounded where their torque is well within the motor's (run_control.c); a step where one
+ * ends beyond is taken again with the bounds */
 void sim_run_world_step(SimRun *run, double h) {
   SolidState st;
   save_state(run, st);
   solve(run, h, st);
-  if (!sim_run_motor_overrun(run)) return;
+  if (!sim_run_read_motors(run)) return;
   restore_state(run, st);
   sim_run_bound_motors(run);
   solve(run, h, st);
+  sim_run_read_motors(run);
 }
 
 /* ODE sizes its step arenas and threading job lists on the first step. Reserve generously and
