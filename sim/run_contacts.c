@@ -72,10 +72,14 @@ static void add_contact(SimRun *run, int b, const dContactGeom *cg, double mu, i
       c.surface.slip1 = rim / CONTACT_SLIP_STIFFNESS;
     }
   }
-  /* ERP = h k / (h k + c'), CFM = 1 / (h k + c') make ODE's row the spring-damper integrated
-   * implicitly: the spring's force at the end of the step, -k (x + h v), adds h k to the
-   * damping. c' = c - h k keeps the contact's damping at c whatever the step: with c' = c,
-   * 1.9e3 N s/m at 5 ms, exomars was stuck at a 0.25 m step it climbed at 4 ms and finer */
+  /* ERP = h k / (h k + c'), CFM = 1 / (h k + c') make ODE's row the force k (x + h v') + c' v'
+   * (x the depth at the step's start, v' the speed into the ground at its end): the spring at
+   * the end of the step, which adds h k to the damping. With c' = c - h k it is k x + c v':
+   * the spring at the step's start, the damper c at its end, whatever the step. On one mass
+   * this is stable for h^2 k / m < 4, and the step bound keeps h^2 k / m at most 1.44 (health.c).
+   * Either form errs by about 6 % at 5 ms in how fast a 2 kg wheel settles on the spring (in
+   * opposite directions); with c' = c, 1.9e3 N s/m at 5 ms, exomars was stuck at a 0.25 m
+   * step that it climbed at 4 ms and finer, and with c' = c - h k it climbs at every step */
   double hk = h * CONTACT_STIFFNESS, cd = fmax(CONTACT_DAMPING - hk, 0.0);
   c.surface.soft_erp = hk / (hk + cd);
   c.surface.soft_cfm = 1.0 / (hk + cd);
