@@ -24,7 +24,11 @@ int optim_rng_below(OptimRng *r, int n);
 
 /* exact hypervolume of the region dominated by n points (m objectives, minimised, row-major
  * f[i*m + j]) and bounded by ref; points not strictly better than ref in every objective add
- * nothing. m = 1, 2 or 3; NaN for other m. O(n log n) for m = 2, O(n^2 log n) for m = 3. */
+ * nothing. m = 1 to OPTIM_HV_MAX_OBJECTIVES; NaN for other m (the slicing's cost grows as
+ * n^(m-1): 100 non-dominated points take 0.02 ms with three objectives, 0.5 ms with four,
+ * 14 ms with five).
+ * O(n log n) for m = 2, O(n^2 log n) for m = 3. */
+#define OPTIM_HV_MAX_OBJECTIVES 5
 double optim_hypervolume(int n, int m, const double *f, const double *ref);
 
 /* ---- selection -------------------------------------------------------------------------- */

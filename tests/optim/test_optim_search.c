@@ -3,6 +3,9 @@
  *   zdt2      ZDT2 keeps its front's spread on a seed where Pareto ranking loses it
  *   tnk       the constrained benchmark's front is feasible and lies on the constraint
  *   dtlz2     three objectives: the front reaches the unit sphere
+ *   many      four objectives (DTLZ2 with M = 4 behind a rover problem's names): the
+ *             progress figures carry the exact hypervolume, which approaches the true front's
+ *             (1.1^4 - pi^2/32 below the reference 1.1)
  *   minmax    the min-max compromise of TNK sits at the front's corner f1 = f2
  *   faults    an evaluator that fails, returns NaN, crashes its worker or hangs: the search
  *             ends, every such design recorded with its reason; 1 and 2 workers agree
@@ -168,6 +171,68 @@ static void test_dtlz2(void) {
   ENSURE(mean >= 1.0 - 1e-12);
   ENSURE(mean < 1.03);
   ENSURE(s.hypervolume > 0.6);
+  optim_problem_free(p);
+}
+
+/* DTLZ2 with four objectives on x in [0.1, 0.9]^5 (x1..x3 placed from [0,1] so the whole front
+ * is reachable, x4, x5 the distance variables with their optimum at 0.5): a rover problem's
+ * variable and metric names on a stand-in evaluator, since the benchmarks stop at three
+ * objectives */
+static int dtlz2_4_eval(void *ctx, const double *x, double *f, double *g, char *outcome,
+                        size_t outcome_size, char *detail, size_t detail_size) {
+  (void)ctx;
+  (void)g;
+  double u[5];
+  for (int i = 0; i < 5; i++) u[i] = (x[i] - 0.1) / 0.8;
+  double q = (u[3] - 0.5) * (u[3] - 0.5) + (u[4] - 0.5) * (u[4] - 0.5);
+  double h = 2 * atan(1.0);
+  double c1 = cos(u[0] * h), s1 = sin(u[0] * h), c2 = cos(u[1] * h), s2 = sin(u[1] * h);
+  double c3 = cos(u[2] * h), s3 = sin(u[2] * h);
+  f[0] = (1 + q) * c1 * c2 * c3;
+  f[1] = (1 + q) * c1 * c2 * s3;
+  f[2] = (1 + q) * c1 * s2;
+  f[3] = (1 + q) * s1;
+  snprintf(outcome, outcome_size, "completed");
+  detail[0] = 0;
+  (void)detail_size;
+  return 0;
+}
+
+static void test_many(void) {
+  OptimProblem *p = problem(
+      "{\"name\": \"many\", \"rover\": \"exomars\",\n"
+      " \"variables\": [{\"name\": \"wheel_radius\", \"min\": 0.1, \"max\": 0.9},\n"
+      "   {\"name\": \"wheel_width\", \"min\": 0.1, \"max\": 0.9},\n"
+      "   {\"name\": \"track\", \"min\": 0.1, \"max\": 0.9},\n"
+      "   {\"name\": \"side_bogie_length\", \"min\": 0.1, \"max\": 0.9},\n"
+      "   {\"name\": \"pivot_height\", \"min\": 0.1, \"max\": 0.9}],\n"
+      " \"cases\": [{\"scenario\": \"flat_hard\"}],\n"
+      " \"objectives\": [{\"metric\": \"mass_kg\", \"sense\": \"min\"},\n"
+      "   {\"metric\": \"avg_power_W\", \"sense\": \"min\"},\n"
+      "   {\"metric\": \"energy_J\", \"sense\": \"min\"},\n"
+      "   {\"metric\": \"distance_m\", \"sense\": \"min\"}],\n"
+      " \"algorithm\": {\"population\": 120, \"evaluations\": 6000, \"seed\": 3,\n"
+      "   \"reference_point\": [1.1, 1.1, 1.1, 1.1]}}");
+  OptimEvaluator ev = {.nvar = 5, .nobj = 4, .ncon = 0, .evaluate = dtlz2_4_eval};
+  OptimRunSummary s;
+  ENSURE(run(p, &ev, dir("many"), 0, 0, &s) == 0);
+  double hvstar = pow(1.1, 4) - pow(4 * atan(1.0), 2) / 32;
+  char path[1100];
+  snprintf(path, sizeof path, "%s/history.csv", dir("many"));
+  static double rows[100 * 6];
+  int n = read_rows(path, 6, rows, 100), finite = 0;
+  for (int i = 0; i < n; i++) finite += isfinite(rows[6 * i + 3]);
+  fprintf(stderr, "many: hypervolume %.4f of %.4f after %ld evaluations (%.4f at generation 0); "
+          "%d of %d generations with a hypervolume\n", s.hypervolume, hvstar, s.evaluations,
+          rows[3], finite, n);
+  ENSURE(n >= 40);
+  ENSURE(finite == n);
+  /* no volume beyond the true front's, and near what 120 points can cover of it: 0.893 at
+   * 40,000 evaluations, 0.877 to 0.881 on seeds 1, 2, 3 and 5 at this budget */
+  ENSURE(s.hypervolume <= hvstar);
+  ENSURE(s.hypervolume > 0.85 * hvstar);
+  /* and grown from the random initial population's */
+  ENSURE(s.hypervolume > 1.2 * rows[3]);
   optim_problem_free(p);
 }
 
@@ -473,7 +538,7 @@ static void test_signature(void) {
 
 int main(int argc, char **argv) {
   if (argc < 3) {
-    fprintf(stderr, "usage: test_optim_search OUTDIR zdt1|zdt2|tnk|dtlz2|minmax|faults|resume|resume0|stop|signature\n");
+    fprintf(stderr, "usage: test_optim_search OUTDIR zdt1|zdt2|tnk|dtlz2|many|minmax|faults|resume|resume0|stop|signature\n");
     return 2;
   }
   snprintf(g_base, sizeof g_base, "%s", argv[1]);
@@ -483,6 +548,7 @@ int main(int argc, char **argv) {
   else if (strcmp(t, "zdt2") == 0) test_zdt2();
   else if (strcmp(t, "tnk") == 0) test_tnk();
   else if (strcmp(t, "dtlz2") == 0) test_dtlz2();
+  else if (strcmp(t, "many") == 0) test_many();
   else if (strcmp(t, "minmax") == 0) test_minmax();
   else if (strcmp(t, "faults") == 0) test_faults();
   else if (strcmp(t, "resume") == 0) test_resume(3);

@@ -41,8 +41,55 @@ static void test_hypervolume(void) {
   double f1[] = {3, 1.5, 2};
   double r1[] = {4};
   ENSURE_NEAR(optim_hypervolume(3, 1, f1, r1), 2.5, 1e-12);
-  ENSURE(isnan(optim_hypervolume(3, 4, f3, r3)));
+  /* 4-D: the unit vectors below (2,2,2,2) dominate every point with a coordinate >= 1:
+   * 2^4 - 1 */
+  double e4[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  double r44[] = {2, 2, 2, 2};
+  ENSURE_NEAR(optim_hypervolume(4, 4, e4, r44), 15.0, 1e-12);
+  /* 5-D likewise: 2^5 - 1 */
+  double e5[25] = {0}, r5[] = {2, 2, 2, 2, 2};
+  for (int i = 0; i < 5; i++) e5[6 * i] = 1;
+  ENSURE_NEAR(optim_hypervolume(5, 5, e5, r5), 31.0, 1e-12);
+  double six[6] = {0}, r6[6] = {1, 1, 1, 1, 1, 1};
+  ENSURE(isnan(optim_hypervolume(1, 6, six, r6)));
   ENSURE_NEAR(optim_hypervolume(0, 2, f2, r2), 0.0, 0);
+}
+
+/* the dominated volume by inclusion and exclusion over every subset of the points: each
+ * subset's common box is bounded by the worst of its coordinates */
+static double hv_inclusion_exclusion(int n, int m, const double *f, const double *ref) {
+  double hv = 0;
+  for (unsigned mask = 1; mask < (1u << n); mask++) {
+    double vol = 1;
+    int bits = 0;
+    for (int j = 0; j < m; j++) {
+      double worst = -INFINITY;
+      for (int i = 0; i < n; i++)
+        if (mask & (1u << i)) worst = fmax(worst, f[i * m + j]);
+      vol *= fmax(ref[j] - worst, 0.0);
+    }
+    for (int i = 0; i < n; i++) bits += (mask >> i) & 1u;
+    hv += (bits % 2 ? 1 : -1) * vol;
+  }
+  return hv;
+}
+
+/* 3 to 5 objectives on random sets (ties, dominated points and points beyond the reference
+ * included) against inclusion-exclusion: the slicing is exact, so the two agree to rounding */
+static void test_hypervolume_random(void) {
+  unsigned long long z = 12345;
+  for (int trial = 0; trial < 300; trial++) {
+    int m = 3 + trial % 3, n = 1 + (trial / 3) % 10;
+    double f[10 * 5], ref[5];
+    for (int j = 0; j < m; j++) ref[j] = 1.0;
+    for (int i = 0; i < n * m; i++) {
+      z = z * 6364136223846793005ULL + 1442695040888963407ULL;
+      /* values on a grid of tenths up to 1.1: ties and points on or past the reference */
+      f[i] = (double)((z >> 33) % 12) / 10.0;
+    }
+    double want = hv_inclusion_exclusion(n, m, f, ref), got = optim_hypervolume(n, m, f, ref);
+    ENSURE_NEAR(got, want, 1e-12);
+  }
 }
 
 static void test_domination(void) {
@@ -355,6 +402,7 @@ int main(void) {
   test_format();
   test_alpha();
   test_hypervolume();
+  test_hypervolume_random();
   test_domination();
   test_sort();
   test_sort_two();
