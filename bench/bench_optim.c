@@ -154,6 +154,33 @@ int main(int argc, char **argv) {
     optim_problem_free(p);
   }
 
+  /* ---- the exact hypervolume of a population's front, by the number of objectives ---- */
+  {
+    /* 100 mutually non-dominated points on the unit sphere's positive orthant, reference 1.1 */
+    static double f[100 * OPTIM_HV_MAX_OBJECTIVES];
+    double ref[OPTIM_HV_MAX_OBJECTIVES];
+    OptimRng rng;
+    optim_rng_seed(&rng, 11);
+    printf("\nexact hypervolume of 100 non-dominated points (a population's front):");
+    for (int m = 2; m <= OPTIM_HV_MAX_OBJECTIVES; m++) {
+      for (int j = 0; j < m; j++) ref[j] = 1.1;
+      for (int i = 0; i < 100; i++) {
+        double r = 0;
+        for (int j = 0; j < m; j++) {
+          f[i * m + j] = optim_rng_uniform(&rng) + 1e-6;
+          r += f[i * m + j] * f[i * m + j];
+        }
+        for (int j = 0; j < m; j++) f[i * m + j] /= sqrt(r);
+      }
+      int reps = m < 5 ? 200 : 5;
+      double t0 = cpu_s(), hv = 0;
+      for (int k = 0; k < reps; k++) hv += optim_hypervolume(100, m, f, ref);
+      printf(" %d objectives %.3f ms;", m, 1e3 * (cpu_s() - t0) / reps);
+      (void)hv;
+    }
+    printf("\n");
+  }
+
   /* ---- speed-up of 2 workers for a 10 ms evaluation ---- */
   {
     OptimProblem *p = bench_problem("zdt1", 400, 40);
