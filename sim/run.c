@@ -61,6 +61,7 @@ SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOp
   /* the random state is reset too: every run is the same */
   run->world = sim_ode_world_create(sc->solver_iterations);
   run->contact_group = dJointGroupCreate(0);
+  run->rigid_group = dJointGroupCreate(0);
   sim_run_set_gravity(run, sc->gravity);
   if (sim_run_build_soil(run, err, err_size)) {
     sim_run_free(run); /* what sim_run_build_soil made so far, and the world */
@@ -126,6 +127,7 @@ void sim_run_free(SimRun *run) {
   free(run->stones);
   terra_hf_free(run->hf);
   dJointGroupDestroy(run->contact_group);
+  if (run->rigid_group) dJointGroupDestroy(run->rigid_group);
   dWorldDestroy(run->world);
   dCloseODE();
   free(run);

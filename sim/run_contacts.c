@@ -2,6 +2,7 @@
  * grid's rigid relief under the wheels, stones) as ODE contact joints with feedback, and each
  * wheel's soft-soil contact through terra. */
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "run_internal.h"
@@ -45,8 +46,14 @@ static void soil_contacts(SimRun *run) {
   run->soil_wall_s += sim_run_now_s() - t0;
 }
 
-/* one rigid contact point into a contact joint with feedback */
-static void add_contact(SimRun *run, int b, const dContactGeom *cg, double mu, int rock) {
+/* one rigid contact point, as ODE's contact joint would take it (its joints: sim_run_contact_joints) */
+/* a contact's identity from step to step: its body, and on it the rim edge (tag 0, 1), the
+ * stone and the collider's point (2 + 8 stone + k), or the ground geom and point */
+static long long contact_key(const SimRun *run, int b, int tag) {
+  return (long long)b * (2 + 8LL * (run->nstone + 2)) + tag;
+}
+
+static void add_contact(SimRun *run, int b, const dContactGeom *cg, double mu, int rock, int tag) {
   if (run->ncontact >= SIM_MAX_CONTACTS) return;
   double h = run->dt;
   dContact c;
@@ -83,10 +90,9 @@ static void add_contact(SimRun *run, int b, const dContactGeom *cg, double mu, i
   double hk = h * CONTACT_STIFFNESS, cd = fmax(CONTACT_DAMPING - hk, 0.0);
   c.surface.soft_erp = hk / (hk + cd);
   c.surface.soft_cfm = 1.0 / (hk + cd);
-  dJointID cj = dJointCreateContact(run->world, run->contact_group, &c);
-  dJointAttach(cj, run->body[b], 0);
   int ci = run->ncontact++;
-  dJointSetFeedback(cj, &run->contact_fb[ci]);
+  run->contact_spec[ci] = c;
+  run->contact_key[ci] = contact_key(run, b, tag);
   run->contact_body[ci] = b;
   run->contact_rock[ci] = rock;
   run->contact_mu[ci] = mu;
@@ -95,6 +101,125 @@ static void add_contact(SimRun *run, int b, const dContactGeom *cg, double mu, i
     run->contact_pos[ci][q] = cg->pos[q];
     run->contact_normal[ci][q] = cg->normal[q];
   }
+}
+
+/* A contact's three rows as three one-row joints without bounds (ODE's double-ball joint: one
+ * row along the line between its anchors, at the anchor on the body). With the anchors at the
+ * contact point and 1 m from it along the normal, the rolling and the lateral direction, the
+ * rows are the contact joint's own (same Jacobian, CFM, and along the normal the push ERP
+ * (depth - surface layer) / h), and the solver factors them with the hinges in one pass instead
+ * of adding them one by one to the factorization (ODE's Dantzig solve: on exomars_robust's
+ * cases 55 % of a step). When the solution keeps every such contact within its bounds
+ * (pushing, friction within mu times the push in each direction, ODE's box), it is the bounded
+ * problem's solution too; else the step is solved again with those bodies' contacts as contact
+ * joints (sim_run_world_step), and those contacts keep them for CONTACT_BOUNDED_STEPS steps.
+ * The wasted unbounded solves are what the hold saves: on gaussian_stones, where the lateral
+ * rows of wheels on rough ground end beyond their friction in most steps (the rear bogie
+ * swings its wheels sideways), a hold of 40 steps cost 7 % more instructions per step than
+ * contact joints throughout, 1000 steps 2 % less; on the flat cases it makes no difference. */
+#define CONTACT_BOUNDED_STEPS 1000
+#define CONTACT_ANCHOR_M 1.0
+
+static void row_joint(SimRun *run, int ci, int k, const double dir[3], double erp, double cfm,
+                      double push_m) {
+  const dReal *p = run->contact_spec[ci].geom.pos;
+  dJointID j = dJointCreateDBall(run->world, run->rigid_group);
+  dJointAttach(j, run->body[run->contact_body[ci]], 0);
+  dJointSetDBallAnchor1(j, p[0], p[1], p[2]);
+  dJointSetDBallAnchor2(j, p[0] - CONTACT_ANCHOR_M * dir[0], p[1] - CONTACT_ANCHOR_M * dir[1],
+                        p[2] - CONTACT_ANCHOR_M * dir[2]);
+  dJointSetDBallDistance(j, CONTACT_ANCHOR_M + push_m);
+  dJointSetDBallParam(j, dParamERP, erp);
+  dJointSetDBallParam(j, dParamCFM, cfm);
+  dJointSetFeedback(j, &run->contact_row_fb[ci][k]);
+  for (int q = 0; q < 3; q++) run->contact_row_dir[ci][k][q] = dir[q];
+}
+
+/* the step count until which contact key keeps its bounds (0: not remembered) */
+static long bounded_until(const SimRun *run, long long key) {
+  for (int i = 0; i < run->nbounded; i++)
+    if (run->bounded_key[i] == key) return run->bounded_until[i];
+  return 0;
+}
+
+/* contact key ended beyond its bounds: it keeps them for CONTACT_BOUNDED_STEPS steps (when
+ * the list is full, over the entry that expires first) */
+static void remember_bounded(SimRun *run, long long key) {
+  long until = run->m.steps + CONTACT_BOUNDED_STEPS;
+  int slot = -1;
+  for (int i = 0; i < run->nbounded && slot < 0; i++)
+    if (run->bounded_key[i] == key) slot = i;
+  if (slot < 0 && run->nbounded < SIM_MAX_BOUNDED) slot = run->nbounded++;
+  if (slot < 0) {
+    slot = 0;
+    for (int i = 1; i < run->nbounded; i++)
+      if (run->bounded_until[i] < run->bounded_until[slot]) slot = i;
+  }
+  run->bounded_key[slot] = key;
+  run->bounded_until[slot] = until;
+}
+
+void sim_run_contact_joints(SimRun *run) {
+  dJointGroupEmpty(run->rigid_group);
+  /* forget the contacts whose time with bounds is over */
+  int kept = 0;
+  for (int i = 0; i < run->nbounded; i++)
+    if (run->bounded_until[i] > run->m.steps) {
+      run->bounded_key[kept] = run->bounded_key[i];
+      run->bounded_until[kept++] = run->bounded_until[i];
+    }
+  run->nbounded = kept;
+  double layer = dWorldGetContactSurfaceLayer(run->world), cfm = dWorldGetCFM(run->world);
+  for (int ci = 0; ci < run->ncontact; ci++) {
+    const dContact *c = &run->contact_spec[ci];
+    int b = run->contact_body[ci];
+    if (!run->sc->solver_direct || run->contacts_bounded || !(c->surface.mu > 0) ||
+        bounded_until(run, run->contact_key[ci]) > run->m.steps) {
+      dJointID cj = dJointCreateContact(run->world, run->rigid_group, c);
+      dJointAttach(cj, run->body[b], 0);
+      dJointSetFeedback(cj, &run->contact_fb[ci]);
+      run->contact_rows[ci] = 0;
+      continue;
+    }
+    /* the contact joint's directions: the normal, fdir1 (or ODE's plane space), normal x t1 */
+    dVector3 n = {c->geom.normal[0], c->geom.normal[1], c->geom.normal[2], 0}, t1, t2;
+    if (c->surface.mode & dContactFDir1) {
+      for (int q = 0; q < 3; q++) t1[q] = c->fdir1[q];
+      dCalcVectorCross3(t2, n, t1);
+    } else {
+      dPlaneSpace(n, t1, t2);
+    }
+    double dn[3] = {n[0], n[1], n[2]}, d1[3] = {t1[0], t1[1], t1[2]}, d2[3] = {t2[0], t2[1], t2[2]};
+    row_joint(run, ci, 0, dn, c->surface.soft_erp, c->surface.soft_cfm,
+              fmax(c->geom.depth - layer, 0.0));
+    row_joint(run, ci, 1, d1, 0.0, (c->surface.mode & dContactSlip1) ? c->surface.slip1 : cfm, 0.0);
+    row_joint(run, ci, 2, d2, 0.0, cfm, 0.0);
+    run->contact_rows[ci] = 3;
+  }
+}
+
+int sim_run_contacts_check(SimRun *run) {
+  int over = 0;
+  for (int ci = 0; ci < run->ncontact; ci++) {
+    if (!run->contact_rows[ci]) continue;
+    dJointFeedback *fb = &run->contact_fb[ci];
+    memset(fb, 0, sizeof *fb);
+    double lam[3];
+    for (int k = 0; k < 3; k++) {
+      const dJointFeedback *r = &run->contact_row_fb[ci][k];
+      lam[k] = vec3_dot(r->f1, run->contact_row_dir[ci][k]);
+      for (int q = 0; q < 3; q++) {
+        fb->f1[q] += r->f1[q];
+        fb->t1[q] += r->t1[q];
+      }
+    }
+    double mu = run->contact_spec[ci].surface.mu;
+    if (lam[0] < 0 || fabs(lam[1]) > mu * lam[0] || fabs(lam[2]) > mu * lam[0]) {
+      remember_bounded(run, run->contact_key[ci]);
+      over = 1;
+    }
+  }
+  return over;
 }
 
 typedef struct StoneHit {
@@ -109,7 +234,8 @@ static void stone_near(void *data, dGeomID a, dGeomID b) {
   int n = dCollide(a, b, 8, cg, sizeof cg[0]);
   for (int k = 0; k < n; k++) {
     /* dCollide(a, b): the normal pushes a (the rover geom) out of b */
-    add_contact(sh->run, sh->body, &cg[k], sh->run->sc->stone_mu, 1);
+    int stone = (int)(intptr_t)dGeomGetData(b) - 1;
+    add_contact(sh->run, sh->body, &cg[k], sh->run->sc->stone_mu, 1, 2 + 8 * stone + k);
   }
 }
 
@@ -178,7 +304,7 @@ static void rigid_wheel_contacts(SimRun *run, int b, int w) {
     cg.depth = best * n[2]; /* along the normal, for the local plane */
     cg.g1 = run->geom[b];
     cg.g2 = run->ground[0];
-    add_contact(run, b, &cg, run->sc->soil_implicit ? run->sc->mu : se->soil.mu, 0);
+    add_contact(run, b, &cg, run->sc->soil_implicit ? run->sc->mu : se->soil.mu, 0, s);
   }
 }
 
@@ -205,6 +331,7 @@ static int clear_of_grid(const TerraHeightfield *hf, const dReal aabb[6]) {
 void sim_run_collide(SimRun *run) {
   const SimRover *rv = run->rv;
   dJointGroupEmpty(run->contact_group);
+  dJointGroupEmpty(run->rigid_group);
   run->ncontact = 0;
   dContactGeom cg[8];
   for (int b = 0; b < rv->nbody; b++) {
@@ -233,7 +360,7 @@ void sim_run_collide(SimRun *run) {
         if (run->hf && run->is_wheel[b] && terra_hf_node(run->hf, cg[k].pos[0], cg[k].pos[1]) >= 0)
           continue;
         double mu = run->sc->mu;
-        add_contact(run, b, &cg[k], mu, 0);
+        add_contact(run, b, &cg[k], mu, 0, 2 + 8 * (run->nstone + g) + k);
       }
     }
     if (run->stone_space) {

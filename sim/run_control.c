@@ -116,6 +116,41 @@ int sim_run_read_motors(SimRun *run) {
   return over;
 }
 
+/* after a solve: the lesser of the loop and the line at the rate the wheel ends the step
+ * with. The row was chosen at the rate it starts with; a wheel that comes free in the step
+ * (its grip gone at a wall, on a stone) is driven by a wound-up loop to its target rate, past
+ * the no-load speed, where the line would have given less and less torque (exomars at
+ * plane_step's wall: the middle wheels alternated between 16 N m and none each step). Where
+ * the line asks less at the end rate the row becomes the line, and a line that ends braking
+ * (past the no-load speed) no row: 1 when a row changed and the step is to be solved again.
+ * Each wheel moves only from the loop to the line to none, so the passes end. */
+int sim_run_motor_laws(SimRun *run) {
+  const SimRover *rv = run->rv;
+  int changed = 0;
+  for (int w = 0; w < rv->nwheel; w++) {
+    if (!(run->w_fmax[w] > 0)) continue;
+    const SimJoint *j = &rv->joint[rv->wheel[w].joint];
+    dJointID id = run->joint[rv->wheel[w].joint];
+    double stall = j->act_torque_Nm, w0 = j->act_speed_rad_s;
+    double tau = run->w_torque[w], omega = dJointGetHingeAngleRate(id);
+    double s = tau >= 0 ? 1.0 : -1.0, line = stall * (1.0 - s * omega / w0);
+    if (!run->w_on_line[w] && s * tau > fmax(line, 0.0) + 1e-9 * stall) {
+      run->w_on_line[w] = (int)s;
+      run->w_unbounded[w] = 0;
+      dJointSetHingeParam(id, dParamVel, s * w0);
+      dJointSetHingeParam(id, dParamCFM, w0 / stall);
+      dJointSetHingeParam(id, dParamFMax, run->w_fmax[w]);
+      changed = 1;
+    } else if (run->w_on_line[w] && run->w_on_line[w] * tau < 0) {
+      run->w_fmax[w] = 0;
+      run->w_unbounded[w] = 0;
+      dJointSetHingeParam(id, dParamFMax, 0.0);
+      changed = 1;
+    }
+  }
+  return changed;
+}
+
 /* every motor row bounded, for a step taken again */
 void sim_run_bound_motors(SimRun *run) {
   const SimRover *rv = run->rv;

@@ -12,6 +12,7 @@
 #include "wheel_soil.h"
 
 #define SIM_MAX_CONTACTS 512
+#define SIM_MAX_BOUNDED 128 /* contacts remembered as beyond their bounds (run_contacts.c) */
 /* rigid contact stiffness per contact point [N/m] (run_contacts.c; the step bound follows from it) */
 #define SIM_CONTACT_STIFFNESS 1.0e5
 #define SIM_RIM_SAMPLES 15 /* points on a rigid wheel's lower rim arc, every 10 deg over 140 deg */
@@ -46,7 +47,8 @@ typedef struct SimRun {
   SimRunOptions opt;
   double dt;                         /* the time step [s]: the scenario's, or a fraction of it */
   dWorldID world;
-  dJointGroupID contact_group;
+  dJointGroupID contact_group; /* the soft-soil contacts of the coming step */
+  dJointGroupID rigid_group;   /* the rigid contacts' joints of the coming solve */
   dBodyID body[SIM_MAX_BODIES];      /* ODE body of each model body (welded ones share) */
   int nsolid;                        /* ODE bodies after welding */
   dBodyID solid[SIM_MAX_BODIES];
@@ -75,6 +77,22 @@ typedef struct SimRun {
 
   /* contacts of the last step */
   int ncontact;
+  dContact contact_spec[SIM_MAX_CONTACTS]; /* each as ODE's contact joint would take it */
+  /* a contact's rows go to the direct solver unbounded (3 joints of one row each: normal,
+   * rolling, lateral) unless its body has had a contact beyond its bounds lately; 0 here for a
+   * contact joint with its bounds */
+  int contact_rows[SIM_MAX_CONTACTS];
+  dJointFeedback contact_row_fb[SIM_MAX_CONTACTS][3];
+  double contact_row_dir[SIM_MAX_CONTACTS][3][3];
+  long long contact_key[SIM_MAX_CONTACTS]; /* which contact it is, from step to step */
+  /* contacts that ended beyond their bounds lately: key, and the step count until which they
+   * keep their bounds */
+  int nbounded;
+  long long bounded_key[SIM_MAX_BOUNDED];
+  long bounded_until[SIM_MAX_BOUNDED];
+  long contact_resolves; /* solves taken again for a contact beyond its bounds */
+  long contact_unbounded_steps; /* steps solved with at least one contact's rows unbounded */
+  int contacts_bounded;   /* 1: every rigid contact as a contact joint (tests compare both) */
   int contact_rock[SIM_MAX_CONTACTS];     /* with a stone */
   double contact_mu[SIM_MAX_CONTACTS];    /* its friction coefficient */
   int contact_body[SIM_MAX_CONTACTS];
@@ -186,11 +204,16 @@ void sim_run_apply_controls(SimRun *run);
 void sim_run_motor_feedback(SimRun *run);
 double sim_run_axle_torque(const SimRun *run, int w);
 int sim_run_read_motors(SimRun *run);
+int sim_run_motor_laws(SimRun *run);
 void sim_run_bound_motors(SimRun *run);
 
 /* run_contacts.c: the contacts of the coming step */
 void sim_run_collide(SimRun *run);
 void sim_run_rim_table(SimRun *run);
+/* the rigid contacts' joints for the coming solve, and after it whether an unbounded one ended
+ * beyond its bounds (the bodies concerned then keep bounds for a while); fills contact_fb */
+void sim_run_contact_joints(SimRun *run);
+int sim_run_contacts_check(SimRun *run);
 
 /* run_wheels.c: each wheel after the solver */
 void sim_run_read_wheels(SimRun *run);

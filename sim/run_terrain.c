@@ -2,6 +2,7 @@
  * scenario (soils, patches, gaussian or DEM relief, each wheel's slice model input) and the
  * stone field as convex geoms. */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -37,6 +38,7 @@ int sim_run_build_stones(SimRun *run, char *err, size_t err_size) {
     dGeomID g = dCreateConvex(run->stone_space, &st->plane[0][0], (unsigned)st->nf, &st->v[0][0],
                               (unsigned)st->nv, st->poly);
     dGeomSetPosition(g, st->pos[0], st->pos[1], st->pos[2]);
+    dGeomSetData(g, (void *)(intptr_t)(i + 1)); /* its index, for the contacts' identity */
     run->stone_geom[i] = g;
   }
   run->m.nstones = run->nstone;

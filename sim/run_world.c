@@ -358,18 +358,31 @@ static void solve(SimRun *run, double h, SolidState st) {
   run->m.solver_fallbacks++;
 }
 
-/* one step of ODE's solver, and the torque each motor row applied. Motor rows go to it
- * unbounded where their torque is well within the motor's (run_control.c); a step where one
- * ends beyond is taken again with the bounds */
+/* one step of ODE's solver, and the torque each motor row applied. Motor rows and rigid
+ * contacts go to it unbounded where they are well within their bounds (run_control.c,
+ * run_contacts.c); a step where one ends beyond is taken again with the bounds, until none
+ * does (each pass bounds at least one more contact or the motors) */
 void sim_run_world_step(SimRun *run, double h) {
   SolidState st;
   save_state(run, st);
-  solve(run, h, st);
-  if (!sim_run_read_motors(run)) return;
-  restore_state(run, st);
-  sim_run_bound_motors(run);
-  solve(run, h, st);
-  sim_run_read_motors(run);
+  for (;;) {
+    sim_run_contact_joints(run);
+    solve(run, h, st);
+    int contacts = sim_run_contacts_check(run);
+    int motors = sim_run_read_motors(run);
+    int laws = sim_run_motor_laws(run);
+    if (!contacts && !motors && !laws) {
+      for (int ci = 0; ci < run->ncontact; ci++)
+        if (run->contact_rows[ci]) {
+          run->contact_unbounded_steps++;
+          break;
+        }
+      return;
+    }
+    restore_state(run, st);
+    if (motors) sim_run_bound_motors(run);
+    if (contacts) run->contact_resolves++;
+  }
 }
 
 /* ODE sizes its step arenas and threading job lists on the first step. Reserve generously and
@@ -386,13 +399,22 @@ void sim_run_warm_up(SimRun *run) {
   save_state(run, st);
   sim_run_collide(run);
   sim_run_world_step(run, run->dt);
-  /* the contact group's arenas too: as many contact joints as a step may ever create */
+  /* the contact groups' arenas too: as many joints as a step may ever create */
   dJointGroupEmpty(run->contact_group);
+  dJointGroupEmpty(run->rigid_group);
   dContact c;
   memset(&c, 0, sizeof c);
   for (int i = 0; i < SIM_MAX_CONTACTS; i++) dJointCreateContact(run->world, run->contact_group, &c);
+  for (int i = 0; i < SIM_MAX_CONTACTS; i++) {
+    dJointCreateContact(run->world, run->rigid_group, &c);
+    for (int k = 0; k < 3; k++) dJointCreateDBall(run->world, run->rigid_group);
+  }
   dJointGroupEmpty(run->contact_group);
+  dJointGroupEmpty(run->rigid_group);
   run->ncontact = 0;
+  run->nbounded = 0;
+  run->contact_resolves = 0;
+  run->contact_unbounded_steps = 0;
   restore_state(run, st);
   for (int i = 0; i < run->nsolid; i++) {
     dBodySetForce(run->solid[i], 0, 0, 0);

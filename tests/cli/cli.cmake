@@ -450,7 +450,9 @@ add_test(NAME cli_scenario_bad_solver COMMAND ${ROVERLAB_CLI_EXPECT} 2
 add_test(NAME cli_sim_bad_solver_flag COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "--solver \"quick\"" "expected direct or iterative"
   -- sim flat_hard --solver quick --out ${CMAKE_BINARY_DIR}/cli_out/bad_solver_flag)
-# a rover stuck at a wall says so: rocker_bogie against the 0.25 m step (1.9 radii) at mu 1
+# a rover stuck at a wall says so: rocker_bogie against the 0.25 m step (1.9 radii) at mu 0.6,
+# where the friction at the face cannot carry the wheel's load (at mu 1 the climb is a threshold
+# that turns on the step: test_step.c)
 add_test(NAME cli_stuck_at_wall COMMAND ${ROVERLAB_CLI_EXPECT} 0
   "rocker_bogie on plane_step: stuck (made" "wheel fl is against a wall (contact normal 90 deg from vertical)"
-  -- sim plane_step --rover rocker_bogie ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/stuck_at_wall)
+  -- sim plane_step --rover rocker_bogie --set mu=0.6 ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/stuck_at_wall)

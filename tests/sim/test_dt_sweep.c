@@ -25,9 +25,10 @@ typedef struct Result {
 
 /* plane_step's 0.25 m step is above both rovers' axles: the wheel meets a wall, and rolling
  * up it takes about the rim torque and the push the rover has at a friction of 1 (test_step).
- * exomars, the scenario's rover, climbs it at every step (10.3 / 10.5 / 10.7 W at 5 / 2.5 /
- * 1.25 ms); for rocker_bogie it is a threshold (stuck at 5 and 2.5 ms, climbed at 1.25 ms), and
- * its sweep climbs a 0.1 m step, below the axles (the edge meets the rim ahead of the wheel) */
+ * exomars, the scenario's rover, climbs it at every step (10.3 / 10.6 / 10.6 W at 5 / 2.5 /
+ * 1.25 ms); so does rocker_bogie, but with power 7 % apart (8.7 / 9.1 / 9.4 W) and near a
+ * threshold (at a friction of 0.8 it is stuck), so its sweep climbs a 0.1 m step, below the
+ * axles (the edge meets the rim ahead of the wheel) */
 static SimScenario *scenario(const char *rover, const char *name) {
   SimOverride low = {"step_height", 0.1};
   int step = strcmp(name, "plane_step") == 0 && strcmp(rover, "rocker_bogie") == 0;

@@ -5,8 +5,8 @@
  * of the load from the wheels behind, with the friction at the face carrying the load. At
  * every step from 5 ms down, 0.75 diameters (1.5 r) is climbed at mu = 1.5 (9.44, 9.59, 9.63 W
  * at 5, 2.5, 1.25 ms) and one diameter is not at mu = 0.8. Between, the climb is a threshold
- * that turns on the step and is not asserted: one diameter at mu = 1.0 is stuck at 5 and
- * 2.5 ms and climbed at 1.25 and 0.625 ms; at mu = 1.5 the other way round.
+ * that turns on the step and is not asserted: one diameter at mu = 1.0 is climbed at 5, 2.5,
+ * 1.25 and 0.625 ms; at mu = 1.5 it is climbed at 5 and 2.5 ms and stuck at 1.25 and 0.625 ms.
  * After the climb the wheels hold the commanded speed again: a speed loop wound up against
  * the step must not leave the rover coasting faster than commanded. */
 #include <math.h>
