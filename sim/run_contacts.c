@@ -111,13 +111,23 @@ static void add_contact(SimRun *run, int b, const dContactGeom *cg, double mu, i
  * of adding them one by one to the factorization (ODE's Dantzig solve: on exomars_robust's
  * cases 55 % of a step). When the solution keeps every such contact within its bounds
  * (pushing, friction within mu times the push in each direction, ODE's box), it is the bounded
- * problem's solution too; else the step is solved again with those bodies' contacts as contact
- * joints (sim_run_world_step), and those contacts keep them for CONTACT_BOUNDED_STEPS steps.
- * The wasted unbounded solves are what the hold saves: on gaussian_stones, where the lateral
- * rows of wheels on rough ground end beyond their friction in most steps (the rear bogie
- * swings its wheels sideways), a hold of 40 steps cost 7 % more instructions per step than
- * contact joints throughout, 1000 steps 2 % less; on the flat cases it makes no difference. */
-#define CONTACT_BOUNDED_STEPS 1000
+ * problem's solution too; else the step is solved again with those contacts as contact joints
+ * (sim_run_world_step), and they keep their bounds for a while.
+ *   The hold backs off: a contact keeps its bounds for CONTACT_HOLD_STEPS steps the first time
+ * it ends beyond them and twice as long each time it does again within CONTACT_FORGET holds'
+ * length after its hold ends, up to CONTACT_HOLD_MAX_STEPS; one that stays within its bounds
+ * that long is forgotten. Transients (a wheel landing, a stone passed) pay a few bounded steps;
+ * a contact that slides again and again stays bounded instead of wasting a solve each time its
+ * hold ends. Instructions per step against a fixed hold of 1,000 steps: step_down 0.91,
+ * plane_step (0.1 m) 0.85, plane_stones 0.98, gaussian_stones 1.03 (0.94 over the four); a
+ * fixed 200 gave 0.91, 0.90, 1.00, 1.04, a fixed 4,000 1.21, 1.06, 1.00, 1.02, and forgetting
+ * after one hold's length instead of 8 gave gaussian_stones 1.04. gaussian_stones, where the
+ * lateral rows of wheels on rough ground end beyond their friction in most steps (the rear
+ * bogie swings its wheels sideways), had 6.8 contacts bounded in an average solve with the
+ * fixed hold. */
+#define CONTACT_HOLD_STEPS 50
+#define CONTACT_HOLD_MAX_STEPS 3200
+#define CONTACT_FORGET 8
 #define CONTACT_ANCHOR_M 1.0
 
 static void row_joint(SimRun *run, int ci, int k, const double dir[3], double erp, double cfm,
@@ -142,30 +152,36 @@ static long bounded_until(const SimRun *run, long long key) {
   return 0;
 }
 
-/* contact key ended beyond its bounds: it keeps them for CONTACT_BOUNDED_STEPS steps (when
- * the list is full, over the entry that expires first) */
+/* contact key ended beyond its bounds: it keeps them for its hold, doubled when it is
+ * remembered from an earlier one (when the list is full, over the entry that expires first) */
 static void remember_bounded(SimRun *run, long long key) {
-  long until = run->m.steps + CONTACT_BOUNDED_STEPS;
   int slot = -1;
   for (int i = 0; i < run->nbounded && slot < 0; i++)
     if (run->bounded_key[i] == key) slot = i;
-  if (slot < 0 && run->nbounded < SIM_MAX_BOUNDED) slot = run->nbounded++;
-  if (slot < 0) {
+  long hold = CONTACT_HOLD_STEPS;
+  if (slot >= 0) {
+    hold = 2 * run->bounded_hold[slot];
+    if (hold > CONTACT_HOLD_MAX_STEPS) hold = CONTACT_HOLD_MAX_STEPS;
+  } else if (run->nbounded < SIM_MAX_BOUNDED) {
+    slot = run->nbounded++;
+  } else {
     slot = 0;
     for (int i = 1; i < run->nbounded; i++)
       if (run->bounded_until[i] < run->bounded_until[slot]) slot = i;
   }
   run->bounded_key[slot] = key;
-  run->bounded_until[slot] = until;
+  run->bounded_hold[slot] = hold;
+  run->bounded_until[slot] = run->m.steps + hold;
 }
 
 void sim_run_contact_joints(SimRun *run) {
   dJointGroupEmpty(run->rigid_group);
-  /* forget the contacts whose time with bounds is over */
+  /* forget the contacts that held within their bounds for their hold's length after it */
   int kept = 0;
   for (int i = 0; i < run->nbounded; i++)
-    if (run->bounded_until[i] > run->m.steps) {
+    if (run->bounded_until[i] + CONTACT_FORGET * run->bounded_hold[i] > run->m.steps) {
       run->bounded_key[kept] = run->bounded_key[i];
+      run->bounded_hold[kept] = run->bounded_hold[i];
       run->bounded_until[kept++] = run->bounded_until[i];
     }
   run->nbounded = kept;

@@ -85,11 +85,12 @@ typedef struct SimRun {
   dJointFeedback contact_row_fb[SIM_MAX_CONTACTS][3];
   double contact_row_dir[SIM_MAX_CONTACTS][3][3];
   long long contact_key[SIM_MAX_CONTACTS]; /* which contact it is, from step to step */
-  /* contacts that ended beyond their bounds lately: key, and the step count until which they
-   * keep their bounds */
+  /* contacts that ended beyond their bounds lately: key, the step count until which they keep
+   * their bounds, and how long that hold is */
   int nbounded;
   long long bounded_key[SIM_MAX_BOUNDED];
   long bounded_until[SIM_MAX_BOUNDED];
+  long bounded_hold[SIM_MAX_BOUNDED]; /* its last hold [steps] */
   long contact_resolves; /* solves taken again for a contact beyond its bounds */
   long contact_unbounded_steps; /* steps solved with at least one contact's rows unbounded */
   int contacts_bounded;   /* 1: every rigid contact as a contact joint (tests compare both) */
