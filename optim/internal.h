@@ -14,9 +14,26 @@ typedef struct OptimRng {
 } OptimRng;
 
 void optim_rng_seed(OptimRng *r, uint64_t seed);
-uint64_t optim_rng_next(OptimRng *r);
-/* uniform in [0, 1) with 53 random bits */
-double optim_rng_uniform(OptimRng *r);
+
+/* the next 64 random bits (inline: the variation draws several per variable) */
+static inline uint64_t optim_rng_next(OptimRng *r) {
+  uint64_t *s = r->s;
+  uint64_t x = s[1] * 5;
+  uint64_t result = ((x << 7) | (x >> 57)) * 9;
+  uint64_t t = s[1] << 17;
+  s[2] ^= s[0];
+  s[3] ^= s[1];
+  s[1] ^= s[2];
+  s[0] ^= s[3];
+  s[2] ^= t;
+  s[3] = (s[3] << 45) | (s[3] >> 19);
+  return result;
+}
+
+/* uniform in [0, 1) with 53 random bits: the top 53 as a fraction of 2^53 */
+static inline double optim_rng_uniform(OptimRng *r) {
+  return (double)(optim_rng_next(r) >> 11) * 0x1.0p-53;
+}
 /* uniform integer in [0, n), n >= 1 (rejection, no modulo bias) */
 int optim_rng_below(OptimRng *r, int n);
 
@@ -49,7 +66,7 @@ typedef struct OptimSortWork {
   int *order;     /* cap */
   int *front;     /* cap */
   double *dist;   /* cap */
-  double *key;    /* 5 * cap: the two-objective sort's records and fronts */
+  double *key;    /* 8 * cap: the two-objective sort's records, fronts and merge space */
 } OptimSortWork;
 
 int optim_sort_work_init(OptimSortWork *w, int cap);

@@ -71,7 +71,7 @@ int optim_sort_work_init(OptimSortWork *w, int cap) {
   w->order = malloc(sizeof(int) * (size_t)cap);
   w->front = malloc(sizeof(int) * (size_t)cap);
   w->dist = malloc(sizeof(double) * (size_t)cap);
-  w->key = malloc(sizeof(double) * 5 * (size_t)cap);
+  w->key = malloc(sizeof(double) * 8 * (size_t)cap);
   if (!w->count || !w->dominated || !w->ndom || !w->order || !w->front || !w->dist || !w->key) {
     optim_sort_work_free(w);
     return -1;
@@ -90,12 +90,46 @@ void optim_sort_work_free(OptimSortWork *w) {
   memset(w, 0, sizeof *w);
 }
 
-/* records of the two-objective sort: (f1, f2, index) or (violation, -, index) */
-static int key3_cmp(const void *x, const void *y) {
-  const double *a = x, *b = y;
-  if (a[0] != b[0]) return a[0] < b[0] ? -1 : 1;
-  if (a[1] != b[1]) return a[1] < b[1] ? -1 : 1;
-  return (a[2] > b[2]) - (a[2] < b[2]);
+/* records of the two-objective sort: (f1, f2, index) or (violation, -, index); a before b.
+ * No NaN and distinct indices: a total order, so any sort gives the one result */
+static int key3_before(const double *a, const double *b) {
+  if (a[0] != b[0]) return a[0] < b[0];
+  if (a[1] != b[1]) return a[1] < b[1];
+  return a[2] < b[2];
+}
+
+/* sorts n records of 3 doubles by key3_before: insertion sort of runs of 8, then merges
+ * through tmp (3 n doubles), back and forth; the result ends in rec. Without qsort's call of
+ * a comparison function per step (the sort runs several times a generation) */
+static void sort_key3(double *rec, double *tmp, int n) {
+  const int run = 8;
+  for (int a = 0; a < n; a += run) {
+    int b = a + run < n ? a + run : n;
+    for (int i = a + 1; i < b; i++) {
+      double r[3] = {rec[3 * i], rec[3 * i + 1], rec[3 * i + 2]};
+      int j = i;
+      for (; j > a && key3_before(r, rec + 3 * (j - 1)); j--) memcpy(rec + 3 * j, rec + 3 * (j - 1), sizeof r);
+      memcpy(rec + 3 * j, r, sizeof r);
+    }
+  }
+  double *src = rec, *dst = tmp;
+  for (int width = run; width < n; width *= 2) {
+    for (int a = 0; a < n; a += 2 * width) {
+      int m = a + width < n ? a + width : n, b = a + 2 * width < n ? a + 2 * width : n;
+      int i = a, j = m, k = a;
+      while (i < m && j < b) {
+        const double *from = key3_before(src + 3 * j, src + 3 * i) ? src + 3 * j++ : src + 3 * i++;
+        memcpy(dst + 3 * k++, from, 3 * sizeof(double));
+      }
+      memcpy(dst + 3 * k, src + 3 * i, 3 * sizeof(double) * (size_t)(m - i));
+      k += m - i;
+      memcpy(dst + 3 * k, src + 3 * j, 3 * sizeof(double) * (size_t)(b - j));
+    }
+    double *t = src;
+    src = dst;
+    dst = t;
+  }
+  if (src != rec) memcpy(rec, src, 3 * sizeof(double) * (size_t)n);
 }
 
 /* two objectives: feasible designs by f1 (then f2); design p joins the first front K none of
@@ -106,6 +140,7 @@ static int key3_cmp(const void *x, const void *y) {
  * designs follow, one front per violation value, smaller first. -1 when a value is NaN. */
 static int sort_two(OptimSortWork *w, int n, const double *f, const double *viol, int *rank) {
   double *rec = w->key, *lo = w->key + 3 * (size_t)w->cap, *lo1 = lo + w->cap;
+  double *tmp = lo1 + w->cap; /* 3 cap: the merges' other half */
   int nfeas = 0;
   for (int i = 0; i < n; i++) {
     if (isnan(viol[i])) return -1;
@@ -116,7 +151,7 @@ static int sort_two(OptimSortWork *w, int n, const double *f, const double *viol
     r[1] = f[2 * (size_t)i + 1];
     r[2] = i;
   }
-  qsort(rec, (size_t)nfeas, 3 * sizeof(double), key3_cmp);
+  sort_key3(rec, tmp, nfeas);
   int nf = 0;
   for (int t = 0; t < nfeas; t++) {
     const double *r = rec + 3 * (size_t)t;
@@ -144,7 +179,7 @@ static int sort_two(OptimSortWork *w, int n, const double *f, const double *viol
     r[1] = 0;
     r[2] = i;
   }
-  qsort(rec, (size_t)ninf, 3 * sizeof(double), key3_cmp);
+  sort_key3(rec, tmp, ninf);
   for (int t = 0; t < ninf; t++) {
     if (t == 0 || rec[3 * (size_t)t] != rec[3 * (size_t)(t - 1)]) nf++;
     rank[(int)rec[3 * (size_t)t + 2]] = nf - 1;

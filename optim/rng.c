@@ -15,26 +15,6 @@ void optim_rng_seed(OptimRng *r, uint64_t seed) {
   for (int i = 0; i < 4; i++) r->s[i] = splitmix64(&x);
 }
 
-static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-
-uint64_t optim_rng_next(OptimRng *r) {
-  uint64_t *s = r->s;
-  uint64_t result = rotl(s[1] * 5, 7) * 9;
-  uint64_t t = s[1] << 17;
-  s[2] ^= s[0];
-  s[3] ^= s[1];
-  s[1] ^= s[2];
-  s[0] ^= s[3];
-  s[2] ^= t;
-  s[3] = rotl(s[3], 45);
-  return result;
-}
-
-double optim_rng_uniform(OptimRng *r) {
-  /* the top 53 bits as a fraction of 2^53 */
-  return (double)(optim_rng_next(r) >> 11) * 0x1.0p-53;
-}
-
 int optim_rng_below(OptimRng *r, int n) {
   if (n <= 1) return 0;
   /* reject the top partial block so every value is equally likely */
