@@ -298,7 +298,11 @@ static void set_lost(const OptimPool *pool, OptimEval *e, OptimStatus st, const 
 
 static void finish(const OptimPool *pool, OptimEval *e, int rc, const char *outcome) {
   e->status = rc ? OPTIM_FAILED : OPTIM_OK;
-  snprintf(e->outcome, sizeof e->outcome, "%s", outcome[0] ? outcome : (rc ? "failed" : "completed"));
+  /* the outcome cut to fit, as snprintf's "%s" would (without its cost on every result) */
+  const char *t = outcome[0] ? outcome : (rc ? "failed" : "completed");
+  size_t l = strnlen(t, sizeof e->outcome - 1);
+  memcpy(e->outcome, t, l);
+  e->outcome[l] = 0;
   e->reason[0] = 0;
   if (rc) snprintf(e->reason, sizeof e->reason, "evaluation failed (code %d): %s", rc, e->outcome);
   optim_eval_check(e, pool->ev.nobj, pool->ev.ncon);
