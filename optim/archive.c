@@ -11,14 +11,27 @@
 #include <string.h>
 #include <unistd.h>
 
-void optim_hex_double(double v, char out[17]) {
-  uint64_t u;
-  memcpy(&u, &v, sizeof u);
-  static const char hex[] = "0123456789abcdef";
-  for (int i = 15; i >= 0; i--) {
-    out[i] = hex[u & 15];
-    u >>= 4;
+/* "00" to "ff": a byte's two hex digits */
+static const char k_hex_pairs[513] =
+    "000102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f"
+    "202122232425262728292a2b2c2d2e2f303132333435363738393a3b3c3d3e3f"
+    "404142434445464748494a4b4c4d4e4f505152535455565758595a5b5c5d5e5f"
+    "606162636465666768696a6b6c6d6e6f707172737475767778797a7b7c7d7e7f"
+    "808182838485868788898a8b8c8d8e8f909192939495969798999a9b9c9d9e9f"
+    "a0a1a2a3a4a5a6a7a8a9aaabacadaeafb0b1b2b3b4b5b6b7b8b9babbbcbdbebf"
+    "c0c1c2c3c4c5c6c7c8c9cacbcccdcecfd0d1d2d3d4d5d6d7d8d9dadbdcdddedf"
+    "e0e1e2e3e4e5e6e7e8e9eaebecedeeeff0f1f2f3f4f5f6f7f8f9fafbfcfdfeff";
+
+void optim_hex_doubles(const double *v, int n, char *out) {
+  for (int i = 0; i < n; i++, out += 16) {
+    uint64_t u;
+    memcpy(&u, &v[i], sizeof u);
+    for (int b = 7; b >= 0; b--, u >>= 8) memcpy(out + 2 * b, k_hex_pairs + 2 * (u & 0xff), 2);
   }
+}
+
+void optim_hex_double(double v, char out[17]) {
+  optim_hex_doubles(&v, 1, out);
   out[16] = 0;
 }
 
@@ -34,19 +47,31 @@ int optim_parse_hex_double(const char *s, double *v) {
   return 0;
 }
 
-/* the design's 64-bit words mixed one by one (the multiply-xorshift of splitmix64's
- * finaliser, Steele et al. 2014) */
-static uint64_t hash_x(const double *x, int n) {
-  uint64_t h = 0x9e3779b97f4a7c15ULL;
-  for (int i = 0; i < n; i++) {
+/* the design's 64-bit words mixed into two lanes, the even words into one and the odd into
+ * the other (a multiply and an xorshift a word: the lanes' chains of multiplications run side
+ * by side), then the two mixed by splitmix64's finaliser (Steele et al. 2014) */
+uint64_t optim_archive_hash(const double *x, int n) {
+  uint64_t h0 = 0x9e3779b97f4a7c15ULL, h1 = 0xd1b54a32d192ed03ULL;
+  int i = 0;
+  for (; i + 1 < n; i += 2) {
+    uint64_t u0, u1;
+    memcpy(&u0, &x[i], sizeof u0);
+    memcpy(&u1, &x[i + 1], sizeof u1);
+    h0 = (h0 ^ u0) * 0xbf58476d1ce4e5b9ULL;
+    h1 = (h1 ^ u1) * 0x94d049bb133111ebULL;
+    h0 ^= h0 >> 29;
+    h1 ^= h1 >> 32;
+  }
+  if (i < n) {
     uint64_t u;
     memcpy(&u, &x[i], sizeof u);
-    h ^= u;
-    h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    h = (h ^ (h >> 27)) * 0x94d049bb133111ebULL;
-    h ^= h >> 31;
+    h0 = (h0 ^ u) * 0xbf58476d1ce4e5b9ULL;
+    h0 ^= h0 >> 29;
   }
-  return h;
+  uint64_t h = h0 ^ ((h1 << 23) | (h1 >> 41)) ^ (uint64_t)n;
+  h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  h = (h ^ (h >> 27)) * 0x94d049bb133111ebULL;
+  return h ^ (h >> 31);
 }
 
 static int grow(OptimArchive *a, long cap);
@@ -60,36 +85,42 @@ int optim_archive_init(OptimArchive *a, int nvar, int nobj, int ncon, long expec
   while (a->nslot < 2 * expect) a->nslot *= 2;
   if (expect > 0 && grow(a, expect)) return -1;
   a->slot = malloc(sizeof(long) * (size_t)a->nslot);
-  if (!a->slot) return -1;
+  /* a journal line: two numbers, 17 bytes a value, outcome, reason, detail, tabs, newline */
+  a->line_cap = 64 + 17 * (size_t)(nvar + nobj + ncon) + OPTIM_OUTCOME_MAX + OPTIM_REASON_MAX +
+                OPTIM_DETAIL_MAX;
+  a->line = malloc(a->line_cap);
+  a->journal_buf = malloc(OPTIM_JOURNAL_BUFFER);
+  if (!a->slot || !a->line || !a->journal_buf) return -1;
   for (long s = 0; s < a->nslot; s++) a->slot[s] = -1;
   return 0;
 }
 
 void optim_archive_free(OptimArchive *a) {
-  for (long k = 0; k < a->n; k++) free(a->entry[k].e.detail);
+  for (long k = 0; k < a->n; k++) {
+    free(a->entry[k].reason);
+    free(a->entry[k].detail);
+  }
   free(a->entry);
   free(a->x);
   free(a->f);
   free(a->g);
   free(a->slot);
+  free(a->line);
   if (a->journal) fclose(a->journal);
+  free(a->journal_buf); /* after the stream that used it */
   memset(a, 0, sizeof *a);
 }
 
 long optim_archive_find(const OptimArchive *a, const double *x) {
+  return optim_archive_find_hashed(a, x, optim_archive_hash(x, a->nvar));
+}
+
+long optim_archive_find_hashed(const OptimArchive *a, const double *x, uint64_t h) {
   size_t bytes = sizeof(double) * (size_t)a->nvar;
-  for (long s = (long)(hash_x(x, a->nvar) & (uint64_t)(a->nslot - 1));; s = (s + 1) & (a->nslot - 1)) {
+  for (long s = (long)(h & (uint64_t)(a->nslot - 1));; s = (s + 1) & (a->nslot - 1)) {
     long k = a->slot[s];
     if (k < 0) return -1;
     if (memcmp(a->x + (size_t)k * (size_t)a->nvar, x, bytes) == 0) return k;
-  }
-}
-
-/* entry pointers f, g follow the arrays when they move */
-static void repoint(OptimArchive *a) {
-  for (long k = 0; k < a->n; k++) {
-    a->entry[k].e.f = a->f + (size_t)k * (size_t)a->nobj;
-    a->entry[k].e.g = a->g + (size_t)k * (size_t)a->ncon;
   }
 }
 
@@ -108,11 +139,14 @@ static int grow(OptimArchive *a, long cap) {
   if (!ng) return -1;
   a->g = ng;
   a->cap = cap;
-  repoint(a);
   return 0;
 }
 
 long optim_archive_add(OptimArchive *a, const double *x, long index) {
+  return optim_archive_add_hashed(a, x, index, optim_archive_hash(x, a->nvar));
+}
+
+long optim_archive_add_hashed(OptimArchive *a, const double *x, long index, uint64_t h) {
   if (a->n == a->cap && grow(a, a->cap ? 2 * a->cap : 256)) return -1;
   /* the table stays at most half full */
   if (2 * (a->n + 1) > a->nslot) {
@@ -121,7 +155,7 @@ long optim_archive_add(OptimArchive *a, const double *x, long index) {
     if (!nsl) return -1;
     for (long s = 0; s < ns; s++) nsl[s] = -1;
     for (long k = 0; k < a->n; k++) {
-      long s = (long)(hash_x(a->x + (size_t)k * (size_t)a->nvar, a->nvar) & (uint64_t)(ns - 1));
+      long s = (long)(optim_archive_hash(a->x + (size_t)k * (size_t)a->nvar, a->nvar) & (uint64_t)(ns - 1));
       while (nsl[s] >= 0) s = (s + 1) & (ns - 1);
       nsl[s] = k;
     }
@@ -134,42 +168,59 @@ long optim_archive_add(OptimArchive *a, const double *x, long index) {
   OptimEntry *en = &a->entry[k];
   memset(en, 0, sizeof *en);
   en->index = index;
-  en->e.f = a->f + (size_t)k * (size_t)a->nobj;
-  en->e.g = a->g + (size_t)k * (size_t)a->ncon;
-  long s = (long)(hash_x(x, a->nvar) & (uint64_t)(a->nslot - 1));
+  long s = (long)(h & (uint64_t)(a->nslot - 1));
   while (a->slot[s] >= 0) s = (s + 1) & (a->nslot - 1);
   a->slot[s] = k;
   return k;
 }
 
-int optim_archive_journal(OptimArchive *a, long k, int flush) {
+/* t and a tab at b; returns the length */
+static size_t put_field(char *b, const char *t) {
+  size_t l = strlen(t);
+  memcpy(b, t, l);
+  b[l] = '\t';
+  return l + 1;
+}
+
+int optim_archive_journal(OptimArchive *a, long k, char *hex, int flush) {
   if (!a->journal) return 0;
   const OptimEntry *en = &a->entry[k];
-  FILE *j = a->journal;
-  fprintf(j, "%ld %d", en->index, (int)en->e.status);
-  /* the numbers as one buffer of " hhhhhhhhhhhhhhhh" fields */
-  char buf[17 * 64];
-  int nv = a->nvar + a->nobj + a->ncon, used = 0;
-  for (int i = 0; i < nv; i++) {
-    double v = i < a->nvar ? a->x[(size_t)k * (size_t)a->nvar + (size_t)i]
-             : i < a->nvar + a->nobj ? en->e.f[i - a->nvar] : en->e.g[i - a->nvar - a->nobj];
-    buf[used] = ' ';
-    optim_hex_double(v, buf + used + 1);
-    used += 17;
-    if (used + 17 > (int)sizeof buf || i + 1 == nv) {
-      fwrite(buf, 1, (size_t)used, j);
-      used = 0;
-    }
+  int nv = a->nvar + a->nobj + a->ncon;
+  /* the numbers' digits once: hex holds them for the caller (the checkpoint) too */
+  optim_hex_doubles(a->x + (size_t)k * (size_t)a->nvar, a->nvar, hex);
+  optim_hex_doubles(optim_archive_f(a, k), a->nobj, hex + 16 * a->nvar);
+  optim_hex_doubles(optim_archive_g(a, k), a->ncon, hex + 16 * (a->nvar + a->nobj));
+  /* the line in one buffer, one fwrite: the detail in it too when it fits */
+  char *b = a->line;
+  size_t n = optim_format_long(b, en->index);
+  b[n++] = ' ';
+  n += optim_format_long(b + n, (long)en->status);
+  for (int i = 0; i < nv; i++, n += 17) {
+    b[n] = ' ';
+    memcpy(b + n + 1, hex + 16 * i, 16);
   }
-  fputc('\t', j);
-  fputs(en->e.outcome, j);
-  fputc('\t', j);
-  fputs(en->e.reason, j);
-  fputc('\t', j);
-  if (en->e.detail) fputs(en->e.detail, j);
-  fputc('\n', j);
-  if (flush && fflush(j)) return -1;
-  return ferror(j) ? -1 : 0;
+  b[n++] = '\t';
+  n += put_field(b + n, en->outcome); /* bounded by their sizes: a->line has room */
+  n += put_field(b + n, en->reason ? en->reason : "");
+  const char *detail = en->detail ? en->detail : "";
+  size_t dl = strlen(detail);
+  if (n + dl + 1 <= a->line_cap) {
+    memcpy(b + n, detail, dl);
+    n += dl;
+    b[n++] = '\n';
+    fwrite(b, 1, n, a->journal);
+  } else {
+    fwrite(b, 1, n, a->journal);
+    fwrite(detail, 1, dl, a->journal);
+    fputc('\n', a->journal);
+  }
+  if (flush && fflush(a->journal)) return -1;
+  return ferror(a->journal) ? -1 : 0;
+}
+
+int optim_archive_flush(OptimArchive *a) {
+  if (!a->journal) return 0;
+  return (fflush(a->journal) || ferror(a->journal)) ? -1 : 0;
 }
 
 /* one journal line into the archive; 0, or -1 when it is malformed */
@@ -213,13 +264,14 @@ static int parse_line(OptimArchive *a, char *line) {
   if (!en->done || index < en->index) {
     en->index = index;
     en->done = 1;
-    en->e.status = (OptimStatus)st;
-    memcpy(en->e.f, v + a->nvar, sizeof(double) * (size_t)a->nobj);
-    memcpy(en->e.g, v + a->nvar + a->nobj, sizeof(double) * (size_t)a->ncon);
-    snprintf(en->e.outcome, sizeof en->e.outcome, "%s", outcome);
-    snprintf(en->e.reason, sizeof en->e.reason, "%s", reason);
-    free(en->e.detail);
-    en->e.detail = *detail ? strdup(detail) : NULL;
+    en->status = (OptimStatus)st;
+    memcpy(optim_archive_f(a, k), v + a->nvar, sizeof(double) * (size_t)a->nobj);
+    memcpy(optim_archive_g(a, k), v + a->nvar + a->nobj, sizeof(double) * (size_t)a->ncon);
+    snprintf(en->outcome, sizeof en->outcome, "%s", outcome);
+    free(en->reason);
+    en->reason = *reason ? strndup(reason, OPTIM_REASON_MAX - 1) : NULL;
+    free(en->detail);
+    en->detail = *detail ? strdup(detail) : NULL;
   }
   free(v);
   return 0;
@@ -232,6 +284,7 @@ int optim_archive_open(OptimArchive *a, const char *path, int load, char *err, s
       snprintf(err, err_size, "%s: cannot write (%s)", path, strerror(errno));
       return -1;
     }
+    setvbuf(a->journal, a->journal_buf, _IOFBF, OPTIM_JOURNAL_BUFFER);
     return 0;
   }
   FILE *f = fopen(path, "r+");
@@ -273,6 +326,13 @@ int optim_archive_open(OptimArchive *a, const char *path, int load, char *err, s
     fclose(f);
     return -1;
   }
-  a->journal = f;
+  /* written from here on: reopened for the larger buffer, which must come before any I/O */
+  fclose(f);
+  a->journal = fopen(path, "r+");
+  if (!a->journal || setvbuf(a->journal, a->journal_buf, _IOFBF, OPTIM_JOURNAL_BUFFER) ||
+      fseek(a->journal, good, SEEK_SET)) {
+    snprintf(err, err_size, "%s: cannot reopen the evaluation journal (%s)", path, strerror(errno));
+    return -1;
+  }
   return 0;
 }

@@ -189,9 +189,12 @@ int optim_mpi_evaluate(int size, int nvar, int nobj, int ncon, int n, const doub
                        char *err, size_t err_size);
 #endif
 
-/* writes v as printf's "%.12g" does (at most 40 bytes, no NUL), without its multi-precision
- * arithmetic; returns the length */
+/* writes v as printf's "%.12g" does (no NUL), without its multi-precision arithmetic;
+ * returns the length. b must have room for 40 bytes: it may be written past the length. */
 size_t optim_format_g12(char *b, double v);
+
+/* writes v as printf's "%ld" does (at most 20 bytes, no NUL); returns the length */
+size_t optim_format_long(char *b, long v);
 
 /* writes root as indented JSON and a newline to path, then frees root; 0, or -1 when the text
  * cannot be made or the file written */

@@ -5,7 +5,9 @@
  * optimisation-based software environment for control law design", CACSD 2002). A whole
  * generation is evaluated, then its results are taken in design order, so nothing depends on
  * which worker finished first. After each generation the state is checkpointed. */
+#define _GNU_SOURCE /* renameat2 */
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,6 +19,10 @@
 #include "archive.h"
 #include "internal.h"
 
+/* the stdio buffer of evaluations.csv and of history.csv [bytes]: a generation's rows of
+ * evaluations.csv (100 rows of 30-odd numbers) go out in one write */
+#define OPTIM_TABLE_BUFFER (1 << 17)
+
 /* a population: n designs with their results */
 typedef struct Pop {
   int n;
@@ -27,6 +33,8 @@ typedef struct Pop {
   double *viol; /* n, sum of g; infinity for a failed evaluation */
   int *status;  /* OptimStatus */
   char (*outcome)[OPTIM_OUTCOME_MAX];
+  char *hex; /* n * nhex: x, f and g as the checkpoint writes them, 16 hex digits a value */
+  int nhex;  /* bytes a design: 16 (nvar + nobj + ncon) */
 } Pop;
 
 typedef struct Search {
@@ -56,6 +64,8 @@ typedef struct Search {
   OptimArchive arch;
   OptimPool *pool;
   FILE *evals, *hist;
+  long evals_bytes, hist_bytes; /* their lengths [bytes], counted as rows are written */
+  char *evals_buf, *hist_buf; /* their stdio buffers, OPTIM_TABLE_BUFFER bytes each */
   long nevals;      /* evaluations so far (all calls) */
   long evaluated;   /* evaluator calls of this call */
   long failed;
@@ -67,12 +77,24 @@ typedef struct Search {
   long *todo;
   double *todo_x;
   OptimEval *todo_out;
+  char *todo_hex; /* per design evaluated: its values' hex digits from the journal line */
+  int *todo_of;   /* per design of the generation: its place in todo, -1 when not evaluated */
   char path[1200];
   int write_error;
   double eval_s, journal_s, tables_s, checkpoint_s; /* time spent [s] */
   double cpu0;
   char *rowbuf; /* one evaluations.csv row */
   size_t rowcap;
+  char *ckbuf; /* checkpoint.json being built */
+  size_t ckcap;
+  char *ref_hex; /* 16 nobj: the reference point's hex digits */
+  int *kid_slot;  /* kid_nslot: the children kept so far (kids_add) */
+  uint64_t *kid_hash; /* npop: each child's optim_archive_hash (make_children) */
+  int ck_fd[2];   /* checkpoint.json.tmp and checkpoint.json, open (write_checkpoint), -1 */
+  long ck_len[2]; /* their lengths [bytes] as written here */
+  char ck_path[2][1300]; /* their paths */
+  int kid_nslot;  /* a power of two, at least twice the population */
+  uint64_t signature; /* problem_signature, once */
 } Search;
 
 static double now_s(void) {
@@ -90,6 +112,8 @@ static double cpu_now_s(void) {
 static int pop_alloc(Pop *q, int n, int nvar, int nobj, int msel, int ncon) {
   memset(q, 0, sizeof *q);
   q->n = n;
+  q->nhex = 16 * (nvar + nobj + ncon);
+  q->hex = malloc((size_t)n * (size_t)q->nhex + 1);
   q->x = calloc((size_t)n * (size_t)nvar, sizeof(double));
   q->f = calloc((size_t)n * (size_t)(nobj ? nobj : 1), sizeof(double));
   q->fs = calloc((size_t)n * (size_t)msel, sizeof(double));
@@ -97,7 +121,7 @@ static int pop_alloc(Pop *q, int n, int nvar, int nobj, int msel, int ncon) {
   q->viol = calloc((size_t)n, sizeof(double));
   q->status = calloc((size_t)n, sizeof(int));
   q->outcome = calloc((size_t)n, sizeof *q->outcome);
-  return (q->x && q->f && q->fs && q->g && q->viol && q->status && q->outcome) ? 0 : -1;
+  return (q->x && q->f && q->fs && q->g && q->viol && q->status && q->outcome && q->hex) ? 0 : -1;
 }
 
 static void pop_free(Pop *q) {
@@ -108,6 +132,7 @@ static void pop_free(Pop *q) {
   free(q->viol);
   free(q->status);
   free(q->outcome);
+  free(q->hex);
   memset(q, 0, sizeof *q);
 }
 
@@ -120,6 +145,15 @@ static void pop_copy(const Search *s, const Pop *a, int i, Pop *b, int j) {
   b->viol[j] = a->viol[i];
   b->status[j] = a->status[i];
   memcpy(b->outcome[j], a->outcome[i], OPTIM_OUTCOME_MAX);
+  memcpy(b->hex + (size_t)j * (size_t)b->nhex, a->hex + (size_t)i * (size_t)a->nhex, (size_t)a->nhex);
+}
+
+/* the hex digits of member i's values, from the values (designs not evaluated in this call) */
+static void pop_hex(const Search *s, Pop *q, int i) {
+  char *h = q->hex + (size_t)i * (size_t)q->nhex;
+  optim_hex_doubles(q->x + (size_t)i * (size_t)s->nvar, s->nvar, h);
+  optim_hex_doubles(q->f + (size_t)i * (size_t)s->nobj, s->nobj, h + 16 * s->nvar);
+  optim_hex_doubles(q->g + (size_t)i * (size_t)s->ncon, s->ncon, h + 16 * (s->nvar + s->nobj));
 }
 
 /* the selection values of a result: the objectives turned to minimisation, or the min-max
@@ -164,38 +198,74 @@ static void csv_text(FILE *f, const char *t) {
   fputc('"', f);
 }
 
-/* exact: as many digits as it takes to read the same double back (pareto.csv) */
+/* exact: as many digits as it takes to read the same double back (pareto.csv, history.csv),
+ * into b (40 bytes); returns the length */
+static int num17_text(char *b, double v) {
+  if (isnan(v)) return snprintf(b, 40, "nan");
+  if (isinf(v)) return snprintf(b, 40, "%s", v > 0 ? "inf" : "-inf");
+  return snprintf(b, 40, "%.17g", v);
+}
+
 static void csv_num(FILE *f, double v) {
   char b[40];
-  if (isnan(v)) fputs("nan", f);
-  else if (isinf(v)) fputs(v > 0 ? "inf" : "-inf", f);
-  else {
-    snprintf(b, sizeof b, "%.17g", v);
-    fputs(b, f);
-  }
+  fwrite(b, 1, (size_t)num17_text(b, v), f);
+}
+
+/* "00" to "99": two decimal digits at a time */
+static const char k_digit_pairs[201] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+/* the decimal digits of 0 <= v < 10^6, six of them with leading zeros, into d: v 2^32 / 10^4
+ * in fixed point (the factor rounded up; exact for every such v), whose whole part is the
+ * first two digits and whose fraction, times 100, gives the next two, and again */
+static void digits6(char *d, uint32_t v) {
+  uint64_t y = (uint64_t)v * 429497u;
+  memcpy(d, k_digit_pairs + 2 * (y >> 32), 2);
+  y = (uint64_t)(uint32_t)y * 100u;
+  memcpy(d + 2, k_digit_pairs + 2 * (y >> 32), 2);
+  y = (uint64_t)(uint32_t)y * 100u;
+  memcpy(d + 4, k_digit_pairs + 2 * (y >> 32), 2);
 }
 
 /* evaluations.csv holds every evaluation: printf's %.17g alone would cost ~11 us per row;
- * this writes what %.12g does at a tenth of the cost (exact values are in the journal and the
- * checkpoint) */
+ * this writes what %.12g does at a small fraction of the cost (exact values are in the
+ * journal and the checkpoint) */
 size_t optim_format_g12(char *b, double v) {
   static const double p10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
                                1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-  if (isnan(v)) return (size_t)snprintf(b, 8, "nan");
-  if (isinf(v)) return (size_t)snprintf(b, 8, "%s", v > 0 ? "inf" : "-inf");
-  if (v == 0 || fabs(v) < 1e-280 || fabs(v) > 1e280) return (size_t)snprintf(b, 40, "%.12g", v);
+  uint64_t bits;
+  memcpy(&bits, &v, sizeof bits);
+  int be = (int)((bits >> 52) & 0x7ff); /* the biased binary exponent */
+  /* 2^-930 <= |v| < 2^931 (within 1e-280 to 1e280) needs none of these checks */
+  if (be < 93 || be > 1953) {
+    if (isnan(v)) {
+      memcpy(b, "nan", 3);
+      return 3;
+    }
+    if (isinf(v)) {
+      memcpy(b, v > 0 ? "inf" : "-inf", v > 0 ? 3 : 4);
+      return v > 0 ? 3 : 4;
+    }
+    if (v == 0) { /* %g writes a negative zero's sign */
+      memcpy(b, signbit(v) ? "-0" : "0", signbit(v) ? 2 : 1);
+      return signbit(v) ? 2 : 1;
+    }
+    if (fabs(v) < 1e-280 || fabs(v) > 1e280) return (size_t)snprintf(b, 40, "%.12g", v);
+  }
   double v0 = v;
   int k = 0;
   if (v < 0) {
     b[k++] = '-';
     v = -v;
   }
-  /* v = m 10^(e - 11) with m a 12-digit integer; the decimal exponent from the binary one
-   * (log10 2 = 0.30103), then the scaling by exact powers of ten */
-  int e2;
-  frexp(v, &e2);
-  int e = (int)floor((e2 - 1) * 0.30102999566398120);
+  /* v = m 10^(e - 11) with m a 12-digit integer; the decimal exponent from the binary one,
+   * floor((e2 - 1) log10 2) with log10 2 ~ 1262611 / 2^22 (exact over |e2| <= 1100, which
+   * covers 1e-280 to 1e280), then the scaling by exact powers of ten */
+  int e2 = be - 1022; /* frexp's exponent: normal numbers only here */
+  int e = ((e2 - 1) * 1262611) >> 22;
   int s = 11 - e;
   double scaled = v;
   for (int t = s; t > 0; t -= 22) scaled *= p10[t > 22 ? 22 : t];
@@ -204,49 +274,53 @@ size_t optim_format_g12(char *b, double v) {
     scaled /= 10;
     e++;
   }
-  /* near a half the scaling's rounding could tip the last digit: printf decides those */
-  double frac = scaled - floor(scaled);
+  /* near a half the scaling's rounding could tip the last digit: printf decides those
+   * (scaled is positive and below 2^63: the conversion is floor) */
+  double frac = scaled - (double)(int64_t)scaled;
   if (fabs(frac - 0.5) < 1e-3) return (size_t)snprintf(b, 40, "%.12g", v0);
-  uint64_t m = (uint64_t)(scaled + 0.5);
-  if (m >= 1000000000000ULL) {
+  int64_t m = (int64_t)(scaled + 0.5);
+  if (m >= 1000000000000LL) {
     m = (m + 5) / 10;
     e++;
-  } else if (m < 100000000000ULL) {
+  } else if (m < 100000000000LL) {
     m *= 10;
     e--;
   }
-  char d[12];
-  for (int i = 11; i >= 0; i--) {
-    d[i] = (char)('0' + m % 10);
-    m /= 10;
-  }
+  /* the 12 digits, then zeros: the copies below move fixed sizes (whole words) and step on
+   * by the length that counts, so b is written up to 26 bytes */
+  char d[24] = "000000000000000000000000";
+  digits6(d, (uint32_t)(m / 1000000));
+  digits6(d + 6, (uint32_t)(m % 1000000));
   int nd = 12;
   while (nd > 1 && d[nd - 1] == '0') nd--;
   if (e >= -4 && e < 12) { /* where %g writes fixed notation */
     if (e < 0) {
-      b[k++] = '0';
-      b[k++] = '.';
-      for (int i = 0; i < -e - 1; i++) b[k++] = '0';
-      for (int i = 0; i < nd; i++) b[k++] = d[i];
+      memcpy(b + k, "0.000000", 8);
+      k += 1 - e;
+      memcpy(b + k, d, 12);
+      k += nd;
     } else {
-      for (int i = 0; i <= e; i++) b[k++] = i < nd ? d[i] : '0';
+      memcpy(b + k, d, 12); /* the digits before the point, zeros where nd <= e */
+      k += e + 1;
       if (nd > e + 1) {
         b[k++] = '.';
-        for (int i = e + 1; i < nd; i++) b[k++] = d[i];
+        memcpy(b + k, d + e + 1, 12);
+        k += nd - e - 1;
       }
     }
   } else {
     b[k++] = d[0];
     if (nd > 1) {
       b[k++] = '.';
-      for (int i = 1; i < nd; i++) b[k++] = d[i];
+      memcpy(b + k, d + 1, 12);
+      k += nd - 1;
     }
     int ae = e < 0 ? -e : e;
     b[k++] = 'e';
     b[k++] = e < 0 ? '-' : '+';
     if (ae >= 100) b[k++] = (char)('0' + ae / 100);
-    b[k++] = (char)('0' + ae / 10 % 10);
-    b[k++] = (char)('0' + ae % 10);
+    memcpy(b + k, k_digit_pairs + 2 * (ae % 100), 2);
+    k += 2;
   }
   return (size_t)k;
 }
@@ -265,15 +339,48 @@ static void row_char(Row *r, char c) {
   if (r->n + 1 <= r->cap) r->b[r->n++] = c;
 }
 
+/* text as it is */
+static void row_put(Row *r, const char *t) {
+  size_t l = strlen(t);
+  if (r->n + l <= r->cap) {
+    memcpy(r->b + r->n, t, l);
+    r->n += l;
+  }
+}
+
+/* 64 bits as 16 lowercase hex digits (%016llx) */
+static void row_hex64(Row *r, uint64_t u) {
+  double d;
+  memcpy(&d, &u, sizeof d);
+  if (r->n + 16 <= r->cap) {
+    optim_hex_doubles(&d, 1, r->b + r->n);
+    r->n += 16;
+  }
+}
+
+size_t optim_format_long(char *b, long v) {
+  char d[24];
+  int k = (int)sizeof d;
+  unsigned long u = v < 0 ? 0UL - (unsigned long)v : (unsigned long)v;
+  do {
+    d[--k] = (char)('0' + u % 10);
+    u /= 10;
+  } while (u);
+  if (v < 0) d[--k] = '-';
+  memcpy(b, d + k, sizeof d - (size_t)k);
+  return sizeof d - (size_t)k;
+}
+
+/* a whole number as %ld writes it */
+static void row_long(Row *r, long v) {
+  if (r->n + 24 <= r->cap) r->n += optim_format_long(r->b + r->n, v);
+}
+
 /* a CSV field, quoted when it holds a comma, a quote or a line break (always when `quote`) */
 static void row_text(Row *r, const char *t, int quote) {
   if (!t) t = "";
   if (!quote && !strpbrk(t, ",\"\n\r")) {
-    size_t l = strlen(t);
-    if (r->n + l <= r->cap) {
-      memcpy(r->b + r->n, t, l);
-      r->n += l;
-    }
+    row_put(r, t);
     return;
   }
   row_char(r, '"');
@@ -312,10 +419,13 @@ static void write_header(const Search *s, FILE *f, int evaluations) {
 }
 
 /* one row of evaluations.csv */
-static void write_eval_row(Search *s, long index, const double *x, const OptimEval *e,
-                           double viol, const char *reason) {
+static void write_eval_row(Search *s, long index, const double *x, const OptimEntry *e,
+                           const double *f, const double *g, double viol, const char *reason) {
   Row r = {s->rowbuf, 0, s->rowcap};
-  r.n = (size_t)snprintf(r.b, r.cap, "%ld,%d,", index, s->generation);
+  row_long(&r, index);
+  row_char(&r, ',');
+  row_long(&r, s->generation);
+  row_char(&r, ',');
   char b[OPTIM_NAME_MAX + 8];
   for (int i = 0; i < s->nvar; i++) {
     if (s->p->vars[i].type == OPTIM_CHOICE) {
@@ -327,17 +437,17 @@ static void write_eval_row(Search *s, long index, const double *x, const OptimEv
     row_char(&r, ',');
   }
   for (int j = 0; j < s->nobj; j++) {
-    row_num12(&r, e->f[j]);
+    row_num12(&r, f[j]);
     row_char(&r, ',');
   }
   if (s->p->alg.method == OPTIM_MINMAX) {
     double fs;
-    selection_values(s, e->f, e->status == OPTIM_OK, &fs);
+    selection_values(s, f, e->status == OPTIM_OK, &fs);
     row_num12(&r, fs);
     row_char(&r, ',');
   }
   for (int k = 0; k < s->ncon; k++) {
-    row_num12(&r, e->g[k]);
+    row_num12(&r, g[k]);
     row_char(&r, ',');
   }
   row_num12(&r, viol);
@@ -349,9 +459,18 @@ static void write_eval_row(Search *s, long index, const double *x, const OptimEv
   row_text(&r, e->detail, 1);
   row_char(&r, '\n');
   fwrite(r.b, 1, r.n, s->evals);
+  s->evals_bytes += (long)r.n;
 }
 
 /* ---- evaluation of a generation ------------------------------------------------------- */
+
+/* t into dst of `size` bytes, cut to fit, as snprintf's "%s" does */
+static void copy_text(char *dst, size_t size, const char *t) {
+  size_t l = strlen(t);
+  if (l >= size) l = size - 1;
+  memcpy(dst, t, l);
+  dst[l] = 0;
+}
 
 /* texts from the evaluator stay on one line */
 static void one_line(char *t) {
@@ -364,22 +483,25 @@ static void on_done(void *user, int i) {
   long k = s->todo[i];
   OptimEntry *en = &s->arch.entry[k];
   OptimEval *r = &s->todo_out[i];
-  en->e.status = r->status;
-  memcpy(en->e.f, r->f, sizeof(double) * (size_t)s->nobj);
-  memcpy(en->e.g, r->g, sizeof(double) * (size_t)s->ncon);
-  snprintf(en->e.outcome, sizeof en->e.outcome, "%s", r->outcome);
-  snprintf(en->e.reason, sizeof en->e.reason, "%s", r->reason);
-  one_line(en->e.outcome);
-  one_line(en->e.reason);
-  free(en->e.detail);
-  en->e.detail = r->detail;
+  en->status = r->status;
+  memcpy(optim_archive_f(&s->arch, k), r->f, sizeof(double) * (size_t)s->nobj);
+  memcpy(optim_archive_g(&s->arch, k), r->g, sizeof(double) * (size_t)s->ncon);
+  copy_text(en->outcome, sizeof en->outcome, r->outcome);
+  one_line(en->outcome);
+  free(en->reason);
+  en->reason = r->reason[0] ? strdup(r->reason) : NULL; /* (NULL also when out of memory) */
+  one_line(en->reason);
+  free(en->detail);
+  en->detail = r->detail;
   r->detail = NULL;
-  one_line(en->e.detail);
+  one_line(en->detail);
   en->done = 1;
   s->evaluated++;
-  /* the journal: flushed after each result when evaluations are worth keeping one by one */
+  /* the journal: flushed after each result when evaluations are worth keeping one by one
+   * (in worker processes), else at the end of the generation's evaluations */
   double t0 = now_s(); /* wall time: a CPU-time clock costs a system call per evaluation */
-  if (optim_archive_journal(&s->arch, k, s->opt->jobs > 0 || s->opt->mpi_size > 1))
+  if (optim_archive_journal(&s->arch, k, s->todo_hex + (size_t)i * (size_t)s->pop.nhex,
+                            s->opt->jobs > 0 || s->opt->mpi_size > 1))
     s->write_error = 1;
   s->journal_s += now_s() - t0;
 }
@@ -391,17 +513,21 @@ static int evaluate_pop(Search *s, Pop *q, char *err, size_t err_size) {
   for (int i = 0; i < n; i++) {
     const double *x = q->x + (size_t)i * (size_t)s->nvar;
     long index = s->nevals + i;
-    long k = optim_archive_find(&s->arch, x);
+    /* the children's hashes are known from make_children */
+    uint64_t h = q == &s->kids ? s->kid_hash[i] : optim_archive_hash(x, s->nvar);
+    long k = optim_archive_find_hashed(&s->arch, x, h);
+    s->todo_of[i] = -1;
     if (k >= 0 && s->arch.entry[k].index >= index) {
       /* recovered from the journal of an interrupted run: it is this evaluation */
       s->arch.entry[k].index = index;
     } else if (k < 0) {
-      k = optim_archive_add(&s->arch, x, index);
+      k = optim_archive_add_hashed(&s->arch, x, index, h);
       if (k < 0) {
         snprintf(err, err_size, "out of memory");
         return -1;
       }
       /* archive arrays may have moved: the todo list keeps entry numbers only */
+      s->todo_of[i] = ntodo;
       s->todo[ntodo] = k;
       memcpy(s->todo_x + (size_t)ntodo * (size_t)s->nvar, x, sizeof(double) * (size_t)s->nvar);
       ntodo++;
@@ -414,30 +540,43 @@ static int evaluate_pop(Search *s, Pop *q, char *err, size_t err_size) {
     if (optim_pool_evaluate(s->pool, ntodo, s->todo_x, s->todo_out, on_done, s, err, err_size))
       return -1;
     s->eval_s += now_s() - t0;
+    /* in this process the journal is written once a generation, before its checkpoint */
+    t0 = now_s();
+    if (optim_archive_flush(&s->arch)) s->write_error = 1;
+    s->journal_s += now_s() - t0;
   }
   double t1 = cpu_now_s();
   /* results in design order */
   for (int i = 0; i < n; i++) {
     const OptimEntry *en = &s->arch.entry[s->entry_of[i]];
     long index = s->nevals + i;
-    const OptimEval *e = &en->e;
-    int ok = e->status == OPTIM_OK;
+    const double *ef = optim_archive_f(&s->arch, s->entry_of[i]);
+    const double *eg = optim_archive_g(&s->arch, s->entry_of[i]);
+    int ok = en->status == OPTIM_OK;
     double v = 0;
     if (ok)
-      for (int k = 0; k < s->ncon; k++) v += e->g[k];
+      for (int k = 0; k < s->ncon; k++) v += eg[k];
     else
       v = INFINITY;
-    memcpy(q->f + (size_t)i * (size_t)s->nobj, e->f, sizeof(double) * (size_t)s->nobj);
-    memcpy(q->g + (size_t)i * (size_t)s->ncon, e->g, sizeof(double) * (size_t)s->ncon);
-    selection_values(s, e->f, ok, q->fs + (size_t)i * (size_t)s->msel);
+    memcpy(q->f + (size_t)i * (size_t)s->nobj, ef, sizeof(double) * (size_t)s->nobj);
+    memcpy(q->g + (size_t)i * (size_t)s->ncon, eg, sizeof(double) * (size_t)s->ncon);
+    selection_values(s, ef, ok, q->fs + (size_t)i * (size_t)s->msel);
     q->viol[i] = v;
-    q->status[i] = (int)e->status;
-    snprintf(q->outcome[i], OPTIM_OUTCOME_MAX, "%s", e->outcome);
-    char reason[240];
-    if (en->index < index) snprintf(reason, sizeof reason, "duplicate of evaluation %ld", en->index);
-    else snprintf(reason, sizeof reason, "%s", e->reason);
+    q->status[i] = (int)en->status;
+    copy_text(q->outcome[i], OPTIM_OUTCOME_MAX, en->outcome);
+    if (s->todo_of[i] >= 0)
+      memcpy(q->hex + (size_t)i * (size_t)q->nhex, s->todo_hex + (size_t)s->todo_of[i] * (size_t)q->nhex,
+             (size_t)q->nhex);
+    else
+      pop_hex(s, q, i);
+    char dup[64] = "duplicate of evaluation ";
+    const char *reason = en->reason ? en->reason : "";
+    if (en->index < index) { /* "duplicate of evaluation %ld", without printf */
+      dup[24 + optim_format_long(dup + 24, en->index)] = 0;
+      reason = dup;
+    }
     if (!ok && en->index == index) s->failed++;
-    write_eval_row(s, index, q->x + (size_t)i * (size_t)s->nvar, e, v, reason);
+    write_eval_row(s, index, q->x + (size_t)i * (size_t)s->nvar, en, ef, eg, v, reason);
   }
   s->nevals += n;
   if (fflush(s->evals) || ferror(s->evals)) s->write_error = 1;
@@ -548,14 +687,31 @@ static int tournament(Search *s, const Pop *q, int a, int b) {
 }
 
 
-/* a child met before: the same design in an earlier generation or earlier in this one */
-static int is_duplicate(Search *s, int k) {
+/* the children kept so far in this generation, by the bits of their designs: an
+ * open-addressing table of child numbers (-1 empty), so that a new child is compared with the
+ * few of the same hash rather than with every one before it */
+static void kids_clear(Search *s) {
+  for (int t = 0; t < s->kid_nslot; t++) s->kid_slot[t] = -1;
+}
+
+static void kids_add(Search *s, int k) {
+  int t = (int)(s->kid_hash[k] & (uint64_t)(s->kid_nslot - 1));
+  while (s->kid_slot[t] >= 0) t = (t + 1) & (s->kid_nslot - 1);
+  s->kid_slot[t] = k;
+}
+
+/* a child met before: the same design in an earlier generation, among the children kept
+ * (kids_add), or child `sibling` (>= 0) of its own pair. Sets the child's hash, kid_hash[k] */
+static int is_duplicate(Search *s, int k, int sibling) {
+  size_t bytes = sizeof(double) * (size_t)s->nvar;
   const double *c = s->kids.x + (size_t)k * (size_t)s->nvar;
-  long e = optim_archive_find(&s->arch, c);
+  uint64_t h = s->kid_hash[k] = optim_archive_hash(c, s->nvar);
+  long e = optim_archive_find_hashed(&s->arch, c, h);
   if (e >= 0 && s->arch.entry[e].index < s->nevals) return 1;
-  for (int j = 0; j < k; j++)
-    if (memcmp(s->kids.x + (size_t)j * (size_t)s->nvar, c, sizeof(double) * (size_t)s->nvar) == 0)
-      return 1;
+  if (sibling >= 0 && memcmp(s->kids.x + (size_t)sibling * (size_t)s->nvar, c, bytes) == 0) return 1;
+  for (int t = (int)(h & (uint64_t)(s->kid_nslot - 1));
+       s->kid_slot[t] >= 0; t = (t + 1) & (s->kid_nslot - 1))
+    if (memcmp(s->kids.x + (size_t)s->kid_slot[t] * (size_t)s->nvar, c, bytes) == 0) return 1;
   return 0;
 }
 
@@ -567,6 +723,7 @@ static void make_children(Search *s) {
   crowd_pop(s, q);
   const OptimAlgorithm *a = &s->p->alg;
   int *perm = s->chosen, used = 2 * s->npop; /* chosen is free until the survival */
+  kids_clear(s);
   for (int k = 0; k < s->npop; k += 2) {
     for (int attempt = 0;; attempt++) {
       if (used + 4 > 2 * s->npop) {
@@ -589,8 +746,12 @@ static void make_children(Search *s) {
         optim_vary_choices(&s->rng, s->nvar, s->nvalues, a->crossover_prob, a->mutation_prob,
                            q->x + (size_t)p1 * (size_t)s->nvar, q->x + (size_t)p2 * (size_t)s->nvar,
                            c1, c2);
-      if (attempt >= 10 || (!is_duplicate(s, k) && !is_duplicate(s, k + 1))) break;
+      /* (both tests run: each sets its child's hash) */
+      int d1 = is_duplicate(s, k, -1), d2 = is_duplicate(s, k + 1, k);
+      if (attempt >= 10 || (!d1 && !d2)) break;
     }
+    kids_add(s, k);
+    kids_add(s, k + 1);
   }
 }
 
@@ -828,55 +989,129 @@ static uint64_t problem_signature(const OptimProblem *p) {
   return h;
 }
 
-static void put_hex_array(FILE *f, const double *v, int n) {
-  char b[20];
-  fputc('[', f);
+/* a JSON array of n values given as 16 hex digits each, ["...","..."], at b; returns the end.
+ * The caller has made room (ckcap) */
+static char *put_hex_array(char *b, const char *hex, int n) {
+  *b++ = '[';
   for (int i = 0; i < n; i++) {
-    b[0] = i ? ',' : ' ';
-    b[1] = '"';
-    optim_hex_double(v[i], b + 2);
-    b[18] = '"';
-    fwrite(b + (i ? 0 : 1), 1, i ? 19 : 18, f);
+    if (i) *b++ = ',';
+    *b++ = '"';
+    memcpy(b, hex + 16 * i, 16);
+    b[16] = '"';
+    b += 17;
   }
-  fputc(']', f);
+  *b++ = ']';
+  return b;
 }
 
-/* checkpoint.json: written to a temporary file, then renamed over the old one */
-static int write_checkpoint(Search *s) {
-  char tmp[1300], fin[1300];
-  snprintf(tmp, sizeof tmp, "%s/checkpoint.json.tmp", s->opt->out_dir);
-  snprintf(fin, sizeof fin, "%s/checkpoint.json", s->opt->out_dir);
-  FILE *f = fopen(tmp, "w");
-  if (!f) return -1;
-  long eb = ftell(s->evals), hb = ftell(s->hist);
-  fprintf(f, "{\"format\":\"roverlab optimize checkpoint\",\"version\":1,\n");
-  fprintf(f, "\"signature\":\"%016llx\",\"generation\":%d,\"evaluations\":%ld,\"failed\":%ld,\n",
-          (unsigned long long)problem_signature(s->p), s->generation, s->nevals, s->failed);
-  fprintf(f, "\"evaluations_csv_bytes\":%ld,\"history_csv_bytes\":%ld,\n", eb, hb);
-  fprintf(f, "\"rng\":[\"%016llx\",\"%016llx\",\"%016llx\",\"%016llx\"],\n",
-          (unsigned long long)s->rng.s[0], (unsigned long long)s->rng.s[1],
-          (unsigned long long)s->rng.s[2], (unsigned long long)s->rng.s[3]);
-  fprintf(f, "\"reference_point\":");
-  if (s->has_ref) put_hex_array(f, s->ref, s->nobj);
-  else fputs("null", f);
-  fprintf(f, ",\"reference_source\":\"%s\",\n\"population\":[\n", s->ref_source);
-  for (int i = 0; i < s->npop; i++) {
-    const Pop *q = &s->pop;
-    fprintf(f, "{\"x\":");
-    put_hex_array(f, q->x + (size_t)i * (size_t)s->nvar, s->nvar);
-    fprintf(f, ",\"f\":");
-    put_hex_array(f, q->f + (size_t)i * (size_t)s->nobj, s->nobj);
-    fprintf(f, ",\"g\":");
-    put_hex_array(f, q->g + (size_t)i * (size_t)s->ncon, s->ncon);
-    fprintf(f, ",\"status\":%d,\"outcome\":\"", q->status[i]);
-    for (const char *c = q->outcome[i]; *c; c++)
-      if (*c != '"' && *c != '\\') fputc(*c, f);
-    fprintf(f, "\"}%s\n", i + 1 < s->npop ? "," : "");
+/* a literal string at b, moving b past it */
+#define PUT_LITERAL(b, lit) (memcpy((b), (lit), sizeof(lit) - 1), (b) += sizeof(lit) - 1)
+
+/* the checkpoint's text into s->ckbuf (ckcap bounds it); returns its length */
+static size_t checkpoint_text(Search *s) {
+  /* the head: the numbers as printf's %d, %ld and %016llx write them */
+  Row r = {s->ckbuf, 0, s->ckcap};
+  row_put(&r, "{\"format\":\"roverlab optimize checkpoint\",\"version\":1,\n\"signature\":\"");
+  row_hex64(&r, s->signature);
+  row_put(&r, "\",\"generation\":");
+  row_long(&r, s->generation);
+  row_put(&r, ",\"evaluations\":");
+  row_long(&r, s->nevals);
+  row_put(&r, ",\"failed\":");
+  row_long(&r, s->failed);
+  row_put(&r, ",\n\"evaluations_csv_bytes\":");
+  row_long(&r, s->evals_bytes);
+  row_put(&r, ",\"history_csv_bytes\":");
+  row_long(&r, s->hist_bytes);
+  row_put(&r, ",\n\"rng\":[");
+  for (int k = 0; k < 4; k++) {
+    row_put(&r, k ? ",\"" : "\"");
+    row_hex64(&r, s->rng.s[k]);
+    row_char(&r, '"');
   }
-  fputs("]}\n", f);
-  int bad = ferror(f);
-  if (fclose(f) || bad) return -1;
-  return rename(tmp, fin) ? -1 : 0;
+  row_put(&r, "],\n\"reference_point\":");
+  char *b = s->ckbuf + r.n;
+  if (s->has_ref) {
+    optim_hex_doubles(s->ref, s->nobj, s->ref_hex);
+    b = put_hex_array(b, s->ref_hex, s->nobj);
+  } else {
+    PUT_LITERAL(b, "null");
+  }
+  PUT_LITERAL(b, ",\"reference_source\":\"");
+  size_t l = strlen(s->ref_source);
+  memcpy(b, s->ref_source, l);
+  b += l;
+  PUT_LITERAL(b, "\",\n\"population\":[\n");
+  const Pop *q = &s->pop;
+  for (int i = 0; i < s->npop; i++) {
+    const char *h = q->hex + (size_t)i * (size_t)q->nhex;
+    PUT_LITERAL(b, "{\"x\":");
+    b = put_hex_array(b, h, s->nvar);
+    PUT_LITERAL(b, ",\"f\":");
+    b = put_hex_array(b, h + 16 * s->nvar, s->nobj);
+    PUT_LITERAL(b, ",\"g\":");
+    b = put_hex_array(b, h + 16 * (s->nvar + s->nobj), s->ncon);
+    PUT_LITERAL(b, ",\"status\":");
+    b += optim_format_long(b, q->status[i]);
+    PUT_LITERAL(b, ",\"outcome\":\"");
+    for (const char *c = q->outcome[i]; *c; c++)
+      if (*c != '"' && *c != '\\') *b++ = *c;
+    if (i + 1 < s->npop) PUT_LITERAL(b, "\"},\n");
+    else PUT_LITERAL(b, "\"}\n");
+  }
+  PUT_LITERAL(b, "]}\n");
+  return (size_t)(b - s->ckbuf);
+}
+
+/* checkpoint.json: written whole to a temporary file, which then takes its name at once.
+ * The temporary file is the checkpoint before last, rewritten in place and exchanged with
+ * checkpoint.json (renameat2's RENAME_EXCHANGE) rather than created and renamed over it:
+ * ext4 starts writing a file out to disk when it replaces another by rename or is truncated
+ * to nothing (its auto_da_alloc), ~70 us of this process's CPU time a checkpoint of 100
+ * designs of 30 variables, which was most of what a checkpoint cost. Both files stay open
+ * (ck_fd[0] the temporary one, ck_fd[1] checkpoint.json; the exchange swaps them), which
+ * saves an open a checkpoint. A kill leaves checkpoint.json whole, the old one or the new;
+ * nothing is forced to disk (no fsync, as before). Where the exchange is not supported, a
+ * rename over checkpoint.json. */
+static int write_checkpoint(Search *s) {
+  const char *tmp = s->ck_path[0], *fin = s->ck_path[1];
+  size_t len = checkpoint_text(s);
+  if (s->ck_fd[0] < 0) {
+    s->ck_fd[0] = open(tmp, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (s->ck_fd[0] < 0) return -1;
+    s->ck_len[0] = -1; /* unknown: cut to length */
+  }
+  int fd = s->ck_fd[0];
+  size_t done = 0;
+  while (done < len) {
+    ssize_t w = pwrite(fd, s->ckbuf + done, len - done, (off_t)done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return -1;
+    done += (size_t)w;
+  }
+  /* a shorter text than the file held: cut its end (a longer one has extended it) */
+  if ((long)len < s->ck_len[0] || s->ck_len[0] < 0) {
+    if (ftruncate(fd, (off_t)len)) return -1;
+  }
+  s->ck_len[0] = (long)len;
+  if (s->ck_fd[1] >= 0 && renameat2(AT_FDCWD, tmp, AT_FDCWD, fin, RENAME_EXCHANGE) == 0) {
+    /* the names swapped: the file written is checkpoint.json, the other the temporary one */
+    int t = s->ck_fd[0];
+    long l = s->ck_len[0];
+    s->ck_fd[0] = s->ck_fd[1];
+    s->ck_len[0] = s->ck_len[1];
+    s->ck_fd[1] = t;
+    s->ck_len[1] = l;
+    return 0;
+  }
+  /* the first checkpoint of this call, or no exchange on this file system: the file written
+   * replaces checkpoint.json, the next temporary file is a new one */
+  if (rename(tmp, fin)) return -1;
+  if (s->ck_fd[1] >= 0) close(s->ck_fd[1]);
+  s->ck_fd[1] = s->ck_fd[0];
+  s->ck_len[1] = s->ck_len[0];
+  s->ck_fd[0] = -1;
+  return 0;
 }
 
 static int hex_array(const cJSON *a, double *out, int n) {
@@ -927,7 +1162,7 @@ static int read_checkpoint(Search *s, long *eb, long *hb, char *err, size_t err_
   const cJSON *ref = cJSON_GetObjectItemCaseSensitive(root, "reference_point");
   const cJSON *src = cJSON_GetObjectItemCaseSensitive(root, "reference_source");
   char want[17];
-  snprintf(want, sizeof want, "%016llx", (unsigned long long)problem_signature(s->p));
+  snprintf(want, sizeof want, "%016llx", (unsigned long long)s->signature);
   if (!root || !cJSON_IsString(sig) || num_member(root, "generation", &gen) ||
       num_member(root, "evaluations", &ne) || num_member(root, "failed", &nfail) ||
       num_member(root, "evaluations_csv_bytes", &e1) || num_member(root, "history_csv_bytes", &h1) ||
@@ -970,6 +1205,7 @@ static int read_checkpoint(Search *s, long *eb, long *hb, char *err, size_t err_
     for (int k = 0; k < s->ncon; k++) v += q->g[(size_t)i * (size_t)s->ncon + (size_t)k];
     q->viol[i] = ok ? v : INFINITY;
     selection_values(s, q->f + (size_t)i * (size_t)s->nobj, ok, q->fs + (size_t)i * (size_t)s->msel);
+    pop_hex(s, q, i);
   }
   s->generation = (int)gen;
   s->nevals = (long)ne;
@@ -1190,6 +1426,14 @@ static void search_free(Search *s) {
   free(s->ref_fs);
   free(s->entry_of);
   free(s->rowbuf);
+  free(s->ckbuf);
+  free(s->ref_hex);
+  free(s->kid_slot);
+  free(s->kid_hash);
+  for (int t = 0; t < 2; t++)
+    if (s->ck_fd[t] >= 0) close(s->ck_fd[t]);
+  free(s->todo_hex);
+  free(s->todo_of);
   free(s->todo);
   free(s->todo_x);
   if (s->todo_out) {
@@ -1202,6 +1446,8 @@ static void search_free(Search *s) {
   optim_pool_free(s->pool);
   if (s->evals) fclose(s->evals);
   if (s->hist) fclose(s->hist);
+  free(s->evals_buf); /* after the streams that used them */
+  free(s->hist_buf);
 }
 
 static int search_alloc(Search *s) {
@@ -1226,8 +1472,22 @@ static int search_alloc(Search *s) {
   s->rowcap = 48 * (size_t)(s->nvar + s->nobj + s->ncon + 4) + (size_t)s->nvar * OPTIM_NAME_MAX +
               2 * (OPTIM_DETAIL_MAX + OPTIM_OUTCOME_MAX + 240) + 64;
   s->rowbuf = malloc(s->rowcap);
+  /* the checkpoint: its head (under 500 bytes and the reference point), then per design at
+   * most 19 bytes a value and 90 for the rest of its line (outcome included) */
+  s->ckcap = 2048 + 19 * (size_t)s->nobj +
+             (size_t)n * (19 * (size_t)(s->nvar + s->nobj + s->ncon) + OPTIM_OUTCOME_MAX + 128);
+  s->ckbuf = malloc(s->ckcap);
+  s->evals_buf = malloc(OPTIM_TABLE_BUFFER);
+  s->hist_buf = malloc(OPTIM_TABLE_BUFFER);
+  s->ref_hex = malloc(16 * (size_t)s->nobj + 1);
+  for (s->kid_nslot = 16; s->kid_nslot < 2 * n; s->kid_nslot *= 2) {}
+  s->kid_slot = malloc(sizeof(int) * (size_t)s->kid_nslot);
+  s->kid_hash = malloc(sizeof(uint64_t) * (size_t)n);
+  s->todo_hex = malloc((size_t)n * 16 * (size_t)(s->nvar + s->nobj + s->ncon) + 1);
+  s->todo_of = malloc(sizeof(int) * (size_t)n);
   if (!s->lo || !s->hi || !s->nvalues || !s->rank || !s->prank || !s->pareto || !s->hs || !s->crowd || !s->order || !s->chosen || !s->ref ||
-      !s->ref_fs || !s->entry_of || !s->rowbuf || !s->todo || !s->todo_x || !s->todo_out)
+      !s->ref_fs || !s->entry_of || !s->rowbuf || !s->todo || !s->todo_x || !s->todo_out ||
+      !s->ckbuf || !s->ref_hex || !s->kid_slot || !s->kid_hash || !s->todo_hex || !s->todo_of || !s->evals_buf || !s->hist_buf)
     return -1;
   double *fg = malloc(sizeof(double) * (size_t)n * (size_t)(s->nobj + s->ncon));
   if (!fg) return -1;
@@ -1273,9 +1533,12 @@ static int end_generation(Search *s, int resumed, double t_gen, long evals_gen, 
   double overall = (t - s->t0) > 0 ? (s->nevals - s->evals_at_start) / (t - s->t0) : 0;
   double eta = overall > 0 ? (budget - s->nevals) / overall : 0;
   if (!resumed) {
-    fprintf(s->hist, "%d,%ld,%.6g,", s->generation, s->nevals, feas);
-    csv_num(s->hist, hv);
-    fprintf(s->hist, ",%d,%.6g\n", front, rate);
+    char row[160];
+    int n = snprintf(row, sizeof row, "%d,%ld,%.6g,", s->generation, s->nevals, feas);
+    n += num17_text(row + n, hv);
+    n += snprintf(row + n, sizeof row - (size_t)n, ",%d,%.6g\n", front, rate);
+    fwrite(row, 1, (size_t)n, s->hist);
+    s->hist_bytes += n;
     if (fflush(s->hist) || ferror(s->hist)) s->write_error = 1;
     double t1 = cpu_now_s();
     if (write_checkpoint(s)) s->write_error = 1;
@@ -1305,17 +1568,31 @@ static int open_tables(Search *s, int resume, long eb, long hb, char *err, size_
   for (int t = 0; t < 2; t++) {
     const char *path = out_path(s, names[t]);
     FILE *f = fopen(path, resume ? "r+" : "w");
+    /* (before any I/O; setvbuf without a buffer of ours keeps stdio's default size, a page) */
+    if (f) setvbuf(f, t ? s->hist_buf : s->evals_buf, _IOFBF, OPTIM_TABLE_BUFFER);
+    struct stat st;
+    if (f && resume && fstat(fileno(f), &st) == 0 && st.st_size < cut[t]) {
+      /* never written out whole (a crash of the machine, not of the search): cutting "back"
+       * would pad it with zeros */
+      snprintf(err, err_size, "%s: %lld bytes, shorter than the %ld its checkpoint counts: "
+               "cannot resume (start the search again)", path, (long long)st.st_size, cut[t]);
+      fclose(f);
+      return -1;
+    }
     if (!f || (resume && (ftruncate(fileno(f), cut[t]) || fseek(f, cut[t], SEEK_SET)))) {
       snprintf(err, err_size, "%s: cannot %s (%s)", path, resume ? "resume" : "write", strerror(errno));
       if (f) fclose(f);
       return -1;
     }
-    setvbuf(f, NULL, _IOFBF, 1 << 16);
     *fp[t] = f;
   }
+  s->evals_bytes = eb;
+  s->hist_bytes = hb;
   if (!resume) {
     write_header(s, s->evals, 1);
     fputs("generation,evaluations,feasible_fraction,hypervolume,front_size,evals_per_s\n", s->hist);
+    s->evals_bytes = ftell(s->evals);
+    s->hist_bytes = ftell(s->hist);
   }
   return 0;
 }
@@ -1361,6 +1638,10 @@ int optim_run(const OptimProblem *p, const OptimEvaluator *ev, const OptimRunOpt
   /* with two objectives; NSGA-III normalises by its own extreme points */
   s.alpha = (s.msel == 2) ? p->alg.alpha : 0;
   s.ref_source = "initial population";
+  s.signature = problem_signature(p);
+  s.ck_fd[0] = s.ck_fd[1] = -1;
+  snprintf(s.ck_path[0], sizeof s.ck_path[0], "%s/checkpoint.json.tmp", opt->out_dir);
+  snprintf(s.ck_path[1], sizeof s.ck_path[1], "%s/checkpoint.json", opt->out_dir);
   s.t0 = now_s();
   s.cpu0 = cpu_now_s();
   int rc = 1;
@@ -1463,6 +1744,8 @@ int optim_run(const OptimProblem *p, const OptimEvaluator *ev, const OptimRunOpt
   }
   int front = 0;
   if (write_pareto(&s, &front)) goto write_failed;
+  /* the checkpoint before last, kept for the exchange: not one of the search's files */
+  remove(out_path(&s, "checkpoint.json.tmp"));
   sum->front_size = front;
   sum->evaluations = s.nevals;
   sum->evaluated = s.evaluated;
