@@ -62,6 +62,13 @@ static int slow_eval(void *ctx, const double *x, double *f, double *g, char *out
   return inner->evaluate(inner->ctx, x, f, g, outcome, outcome_size, detail, detail_size);
 }
 
+/* the benchmark's temporary folder and what the searches wrote in it: 0, or 1 when it stays */
+static int remove_dir(const char *dir) {
+  char cmd[128];
+  snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
+  return system(cmd) != 0;
+}
+
 int main(int argc, char **argv) {
   int nseeds = 11;
   const char *only = NULL; /* one problem's quality figures only, with every seed's value */
@@ -112,7 +119,7 @@ int main(int argc, char **argv) {
            t / nseeds, r[0] >= 0.95 * med ? "yes" : "NO");
     free(r);
   }
-  if (only) return 0;
+  if (only) return remove_dir(dir);
 
   /* ---- the optimizer's own cost on ZDT1: the whole run less the evaluations ---- */
   {
@@ -206,8 +213,5 @@ int main(int argc, char **argv) {
            "(target >= 1.8)\n", t[0], t[1], t[0] / t[1]);
     optim_problem_free(p);
   }
-  char cmd[128];
-  snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
-  if (system(cmd)) return 1;
-  return 0;
+  return remove_dir(dir);
 }
