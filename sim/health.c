@@ -179,9 +179,9 @@ int sim_health_check(SimRun *run, char *why, size_t size) {
   for (int c = 0; c < run->ncontact; c++) {
     if (run->contact_depth[c] > h->max_depth_m) h->max_depth_m = run->contact_depth[c];
     if (run->contact_depth[c] > h->depth_limit_m) {
-      snprintf(why, size, "body %s %.1f mm deep in rigid ground at t = %.3f s (limit %.1f mm)",
-               rv->body[run->contact_body[c]].name, 1e3 * run->contact_depth[c], t,
-               1e3 * h->depth_limit_m);
+      snprintf(why, size, "body %s %.1f mm deep in %s at t = %.3f s (limit %.1f mm)",
+               rv->body[run->contact_body[c]].name, 1e3 * run->contact_depth[c],
+               run->contact_rock[c] ? "a stone" : "rigid ground", t, 1e3 * h->depth_limit_m);
       return 1;
     }
   }
