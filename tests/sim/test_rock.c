@@ -1,7 +1,6 @@
 /* test_rock.c - a wheel against a stone, and the contact states of the rover.
  *   stone       a driven wheel on a carriage (free to rise, free to roll forward, on rigid
- *               ground, mu 1) meets a fixed stone from terra's generator, through the run's
- *               wheel-stone contacts (stone_contact.c): one taller than the
+ *               ground, mu 1) meets a fixed stone from terra's generator: one taller than the
  *               wheel radius stops it (the contact normal passes above the axle, so no
  *               friction of mu 1 can lift the wheel); one lower than half the radius is
  *               climbed. The contact reads "rock" while on it.
