@@ -6,7 +6,6 @@
 #include <string.h>
 
 #include "run_internal.h"
-#include "stone_contact.h"
 #include "soil_contact.h"
 #include "vec3.h"
 
@@ -244,37 +243,14 @@ typedef struct StoneHit {
   int body;
 } StoneHit;
 
-/* dSpaceCollide2 callback: a rover geom near a stone. A wheel's contacts are our own
- * (stone_contact.c: ODE's cylinder-convex depth is an estimate that jumps), other geoms'
- * are ODE's */
+/* dSpaceCollide2 callback: a rover geom near a stone */
 static void stone_near(void *data, dGeomID a, dGeomID b) {
   StoneHit *sh = data;
-  int stone = (int)(intptr_t)dGeomGetData(b) - 1;
-  if (sh->run->is_wheel[sh->body] && dGeomGetClass(a) == dCylinderClass) {
-    dReal r, len;
-    dGeomCylinderGetParams(a, &r, &len);
-    const dReal *p = dGeomGetPosition(a), *R = dGeomGetRotation(a);
-    double c[3] = {p[0], p[1], p[2]}, ax[3] = {R[2], R[6], R[10]}; /* ODE's cylinder: along z */
-    SimStoneContact sc[SIM_STONE_CONTACTS];
-    int n = sim_stone_wheel_contacts(c, ax, r, len, &sh->run->stones[stone], sc);
-    for (int k = 0; k < n; k++) {
-      dContactGeom cg;
-      memset(&cg, 0, sizeof cg);
-      for (int i = 0; i < 3; i++) {
-        cg.pos[i] = sc[k].pos[i];
-        cg.normal[i] = sc[k].normal[i];
-      }
-      cg.depth = sc[k].depth_m;
-      cg.g1 = a;
-      cg.g2 = b;
-      add_contact(sh->run, sh->body, &cg, sh->run->sc->stone_mu, 1, 2 + 8 * stone + sc[k].tag);
-    }
-    return;
-  }
   dContactGeom cg[8];
   int n = dCollide(a, b, 8, cg, sizeof cg[0]);
   for (int k = 0; k < n; k++) {
     /* dCollide(a, b): the normal pushes a (the rover geom) out of b */
+    int stone = (int)(intptr_t)dGeomGetData(b) - 1;
     add_contact(sh->run, sh->body, &cg[k], sh->run->sc->stone_mu, 1, 2 + 8 * stone + k);
   }
 }

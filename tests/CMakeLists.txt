@@ -78,8 +78,6 @@ roverlab_test(test_motor sim/test_motor.c)
 add_test(NAME sim_motor_rows COMMAND test_motor)
 roverlab_test(test_contact_rows sim/test_contact_rows.c)
 add_test(NAME sim_contact_rows COMMAND test_contact_rows)
-roverlab_test(test_stone_contact sim/test_stone_contact.c)
-add_test(NAME sim_stone_contact COMMAND test_stone_contact)
 
 # the executable on bad input, and a program built against the installed library
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/cli.cmake)
@@ -121,7 +119,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/report/report.cmake)
 foreach(t test_interleave test_noalloc test_power test_rock test_scenarios
           test_soft_soil test_soil_load test_soil_soak test_statics test_step test_template
           test_tipover test_wheel_model test_convergence test_dt_sweep test_motor
-          test_contact_rows test_stone_contact)
+          test_contact_rows)
   if(TARGET ${t})
     target_link_libraries(${t} PRIVATE roverlab_sim_internal)
   endif()

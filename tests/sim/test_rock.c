@@ -15,7 +15,6 @@
 
 #include "ensure.h"
 #include "run_internal.h"
-#include "stone_contact.h"
 #include "testutil.h"
 
 /* ---- one wheel against one stone ---------------------------------------------------------- */
@@ -34,27 +33,8 @@ static void bed_contacts(Bed *b) {
   dContactGeom cg[8];
   b->on_rock = 0;
   for (int which = 0; which < 2; which++) {
-    int n;
-    if (which) { /* the stone through the run's wheel-stone contacts (stone_contact.c) */
-      dReal r, len;
-      dGeomCylinderGetParams(b->wheel_geom, &r, &len);
-      const dReal *p = dGeomGetPosition(b->wheel_geom), *R = dGeomGetRotation(b->wheel_geom);
-      double c[3] = {p[0], p[1], p[2]}, ax[3] = {R[2], R[6], R[10]};
-      SimStoneContact sc[SIM_STONE_CONTACTS];
-      n = sim_stone_wheel_contacts(c, ax, r, len, &b->stone, sc);
-      for (int k = 0; k < n; k++) {
-        memset(&cg[k], 0, sizeof cg[k]);
-        for (int i = 0; i < 3; i++) {
-          cg[k].pos[i] = sc[k].pos[i];
-          cg[k].normal[i] = sc[k].normal[i];
-        }
-        cg[k].depth = sc[k].depth_m;
-        cg[k].g1 = b->wheel_geom;
-        cg[k].g2 = b->stone_geom;
-      }
-    } else {
-      n = dCollide(b->wheel_geom, b->plane, 8, cg, sizeof cg[0]);
-    }
+    dGeomID other = which ? b->stone_geom : b->plane;
+    int n = dCollide(b->wheel_geom, other, 8, cg, sizeof cg[0]);
     for (int k = 0; k < n; k++) {
       dContact c;
       memset(&c, 0, sizeof c);
