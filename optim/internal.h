@@ -6,34 +6,17 @@
 #include <stdint.h>
 
 #include "optim.h"
+#include "rng.h" /* terra's */
 
-/* ---- random numbers: xoshiro256** (Blackman and Vigna, "Scrambled linear pseudorandom
- * number generators", 2018), seeded through splitmix64 (Steele, Lea, Flood 2014) ---------- */
-typedef struct OptimRng {
-  uint64_t s[4];
-} OptimRng;
+/* ---- random numbers: terra's generator (rng.h: xoshiro256**, Blackman and Vigna 2018,
+ * seeded through splitmix64), the same bits as the terrain's and stones' ------------------ */
+typedef TerraRng OptimRng;
 
-void optim_rng_seed(OptimRng *r, uint64_t seed);
-
+static inline void optim_rng_seed(OptimRng *r, uint64_t seed) { terra_rng_seed(r, seed); }
 /* the next 64 random bits (inline: the variation draws several per variable) */
-static inline uint64_t optim_rng_next(OptimRng *r) {
-  uint64_t *s = r->s;
-  uint64_t x = s[1] * 5;
-  uint64_t result = ((x << 7) | (x >> 57)) * 9;
-  uint64_t t = s[1] << 17;
-  s[2] ^= s[0];
-  s[3] ^= s[1];
-  s[1] ^= s[2];
-  s[0] ^= s[3];
-  s[2] ^= t;
-  s[3] = (s[3] << 45) | (s[3] >> 19);
-  return result;
-}
-
-/* uniform in [0, 1) with 53 random bits: the top 53 as a fraction of 2^53 */
-static inline double optim_rng_uniform(OptimRng *r) {
-  return (double)(optim_rng_next(r) >> 11) * 0x1.0p-53;
-}
+static inline uint64_t optim_rng_next(OptimRng *r) { return terra_rng_next(r); }
+/* uniform in [0, 1) with 53 random bits */
+static inline double optim_rng_uniform(OptimRng *r) { return terra_rng_uniform(r); }
 /* uniform integer in [0, n), n >= 1 (rejection, no modulo bias) */
 int optim_rng_below(OptimRng *r, int n);
 
