@@ -1,5 +1,5 @@
 add_library(roverlab_sim OBJECT
-  params.c json_read.c soil_file.c soil_set.c soil_contact.c wheelbed.c massmodel.c rover_load.c rover_template.c scenario.c stability.c health.c quantile.c run.c run_world.c run_terrain.c run_control.c run_contacts.c run_wheels.c run_stability.c run_telemetry.c run_metrics.c metrics.c terrain_out.c view.c case.c path.c status.c)
+  params.c json_read.c soil_file.c soil_set.c soil_contact.c wheelbed.c massmodel.c rover_load.c rover_template.c scenario.c stability.c health.c quantile.c run.c run_world.c run_terrain.c run_control.c run_contacts.c run_solve.c treesolve.c run_wheels.c run_stability.c run_telemetry.c run_metrics.c metrics.c terrain_out.c view.c case.c path.c status.c)
 # public headers in include/ (sim.h, view.h, wheelbed.h); the rest of the folder is private
 target_include_directories(roverlab_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${MATHEVAL_INCLUDE})

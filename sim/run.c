@@ -76,6 +76,7 @@ SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOp
   }
   sim_run_build_bodies(run);
   sim_run_build_joints(run);
+  sim_run_tree_init(run);
   /* progress is measured along the start heading (along the slope on a slope) */
   double fwd[3] = {1, 0, 0};
   mat3_vec(run->R0, fwd, run->heading);
@@ -126,6 +127,7 @@ void sim_run_free(SimRun *run) {
   free(run->stone_geom);
   free(run->stones);
   terra_hf_free(run->hf);
+  sim_run_tree_free(run);
   dJointGroupDestroy(run->contact_group);
   if (run->rigid_group) dJointGroupDestroy(run->rigid_group);
   dWorldDestroy(run->world);

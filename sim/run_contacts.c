@@ -132,17 +132,37 @@ static void add_contact(SimRun *run, int b, const dContactGeom *cg, double mu, i
 
 static void row_joint(SimRun *run, int ci, int k, const double dir[3], double erp, double cfm,
                       double push_m) {
-  const dReal *p = run->contact_spec[ci].geom.pos;
-  dJointID j = dJointCreateDBall(run->world, run->rigid_group);
-  dJointAttach(j, run->body[run->contact_body[ci]], 0);
-  dJointSetDBallAnchor1(j, p[0], p[1], p[2]);
-  dJointSetDBallAnchor2(j, p[0] - CONTACT_ANCHOR_M * dir[0], p[1] - CONTACT_ANCHOR_M * dir[1],
-                        p[2] - CONTACT_ANCHOR_M * dir[2]);
-  dJointSetDBallDistance(j, CONTACT_ANCHOR_M + push_m);
-  dJointSetDBallParam(j, dParamERP, erp);
-  dJointSetDBallParam(j, dParamCFM, cfm);
-  dJointSetFeedback(j, &run->contact_row_fb[ci][k]);
+  run->contact_row_erp[ci][k] = erp;
+  run->contact_row_cfm[ci][k] = cfm;
+  run->contact_row_push[ci][k] = push_m;
   for (int q = 0; q < 3; q++) run->contact_row_dir[ci][k][q] = dir[q];
+}
+
+/* the contacts' ODE joints as decided for the coming solve (ODE's own solve, sim_run_world_step) */
+void sim_run_contact_ode_joints(SimRun *run) {
+  dJointGroupEmpty(run->rigid_group);
+  for (int ci = 0; ci < run->ncontact; ci++) {
+    dBodyID body = run->body[run->contact_body[ci]];
+    if (!run->contact_rows[ci]) {
+      dJointID cj = dJointCreateContact(run->world, run->rigid_group, &run->contact_spec[ci]);
+      dJointAttach(cj, body, 0);
+      dJointSetFeedback(cj, &run->contact_fb[ci]);
+      continue;
+    }
+    const dReal *p = run->contact_spec[ci].geom.pos;
+    for (int k = 0; k < 3; k++) {
+      const double *dir = run->contact_row_dir[ci][k];
+      dJointID j = dJointCreateDBall(run->world, run->rigid_group);
+      dJointAttach(j, body, 0);
+      dJointSetDBallAnchor1(j, p[0], p[1], p[2]);
+      dJointSetDBallAnchor2(j, p[0] - CONTACT_ANCHOR_M * dir[0], p[1] - CONTACT_ANCHOR_M * dir[1],
+                            p[2] - CONTACT_ANCHOR_M * dir[2]);
+      dJointSetDBallDistance(j, CONTACT_ANCHOR_M + run->contact_row_push[ci][k]);
+      dJointSetDBallParam(j, dParamERP, run->contact_row_erp[ci][k]);
+      dJointSetDBallParam(j, dParamCFM, run->contact_row_cfm[ci][k]);
+      dJointSetFeedback(j, &run->contact_row_fb[ci][k]);
+    }
+  }
 }
 
 /* the step count until which contact key keeps its bounds (0: not remembered) */
@@ -175,7 +195,6 @@ static void remember_bounded(SimRun *run, long long key) {
 }
 
 void sim_run_contact_joints(SimRun *run) {
-  dJointGroupEmpty(run->rigid_group);
   /* forget the contacts that held within their bounds for their hold's length after it */
   int kept = 0;
   for (int i = 0; i < run->nbounded; i++)
@@ -188,12 +207,8 @@ void sim_run_contact_joints(SimRun *run) {
   double layer = dWorldGetContactSurfaceLayer(run->world), cfm = dWorldGetCFM(run->world);
   for (int ci = 0; ci < run->ncontact; ci++) {
     const dContact *c = &run->contact_spec[ci];
-    int b = run->contact_body[ci];
     if (!run->sc->solver_direct || run->contacts_bounded || !(c->surface.mu > 0) ||
         bounded_until(run, run->contact_key[ci]) > run->m.steps) {
-      dJointID cj = dJointCreateContact(run->world, run->rigid_group, c);
-      dJointAttach(cj, run->body[b], 0);
-      dJointSetFeedback(cj, &run->contact_fb[ci]);
       run->contact_rows[ci] = 0;
       continue;
     }
@@ -212,6 +227,7 @@ void sim_run_contact_joints(SimRun *run) {
     row_joint(run, ci, 2, d2, 0.0, cfm, 0.0);
     run->contact_rows[ci] = 3;
   }
+  if (!run->tree_on) sim_run_contact_ode_joints(run);
 }
 
 int sim_run_contacts_check(SimRun *run) {

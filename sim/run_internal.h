@@ -9,9 +9,11 @@
 #include "scenario.h"
 #include "sim.h"
 #include "soil_set.h"
+#include "treesolve.h"
 #include "wheel_soil.h"
 
 #define SIM_MAX_CONTACTS 512
+#define SIM_TREE_CONTACTS 96 /* contacts a step solved on the rover's tree holds (run_solve.c) */
 #define SIM_MAX_BOUNDED 128 /* contacts remembered as beyond their bounds (run_contacts.c) */
 /* rigid contact stiffness per contact point [N/m] (run_contacts.c; the step bound follows from it) */
 #define SIM_CONTACT_STIFFNESS 1.0e5
@@ -84,6 +86,8 @@ typedef struct SimRun {
   int contact_rows[SIM_MAX_CONTACTS];
   dJointFeedback contact_row_fb[SIM_MAX_CONTACTS][3];
   double contact_row_dir[SIM_MAX_CONTACTS][3][3];
+  double contact_row_erp[SIM_MAX_CONTACTS][3], contact_row_cfm[SIM_MAX_CONTACTS][3];
+  double contact_row_push[SIM_MAX_CONTACTS][3]; /* [m] */
   long long contact_key[SIM_MAX_CONTACTS]; /* which contact it is, from step to step */
   /* contacts that ended beyond their bounds lately: key, the step count until which they keep
    * their bounds, and how long that hold is */
@@ -168,6 +172,25 @@ typedef struct SimRun {
   double gmag;
   double grav[3]; /* gravity now (the scenario's unless a test changed it) */
   SimMetrics m;
+  /* the direct solve on the rover's tree (run_solve.c) */
+  int tree_on;
+  SimTree *tree;
+  SimTreeRow *tree_rows;
+  double *tree_lambda;
+  int (*tree_owner)[3]; /* each row's owner: kind, index, row */
+  int tree_max_rows;
+  double tree_axis2[SIM_MAX_JOINTS][3]; /* ODE's hinge axis in the parent's frame */
+  double tree_inv_m[SIM_MAX_BODIES], tree_inv_Ib[SIM_MAX_BODIES][9]; /* per solid, body frame */
+  /* where each bounded row's last solve left it (the pivoting's start): hinges' motor or stop
+   * row, and the bounded contacts by key */
+  int tree_hinge_hold[SIM_MAX_JOINTS];
+  double tree_hinge_guess[SIM_MAX_JOINTS];
+  int tree_prev_n;
+  long long tree_prev_key[SIM_TREE_CONTACTS];
+  int tree_prev_hold[SIM_TREE_CONTACTS][3];
+  double tree_prev_guess[SIM_TREE_CONTACTS][3];
+  double tree_stat[3]; /* sums over tree steps: rows, bounded rows, pivoting passes */
+  long tree_steps, tree_declined; /* steps solved on the tree; steps it left to ODE */
   unsigned long ode_seed; /* ODE's random state for this run (QuickStep reorders rows with it) */
 } SimRun;
 
@@ -195,6 +218,13 @@ void sim_run_world_step(SimRun *run, double h);
 void sim_run_warm_up(SimRun *run);
 void sim_run_hinge_axis(const SimRun *run, int ji, double ax[3]);
 
+/* run_solve.c: the direct solve on the rover's tree of hinges: 1 when the rover is one and the
+ * tree solve is on (its hinges then stay disabled in ODE); a step, 0 when taken */
+int sim_run_tree_init(SimRun *run);
+void sim_run_tree_free(SimRun *run);
+void sim_run_tree_hinges(SimRun *run, int enable);
+int sim_run_tree_step(SimRun *run, double h);
+
 /* run_terrain.c: the soil grid and the stones */
 int sim_run_build_soil(SimRun *run, char *err, size_t err_size);
 int sim_run_build_stones(SimRun *run, char *err, size_t err_size);
@@ -214,6 +244,7 @@ void sim_run_rim_table(SimRun *run);
 /* the rigid contacts' joints for the coming solve, and after it whether an unbounded one ended
  * beyond its bounds (the bodies concerned then keep bounds for a while); fills contact_fb */
 void sim_run_contact_joints(SimRun *run);
+void sim_run_contact_ode_joints(SimRun *run);
 int sim_run_contacts_check(SimRun *run);
 
 /* run_wheels.c: each wheel after the solver */

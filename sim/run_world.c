@@ -347,15 +347,30 @@ static void solve(SimRun *run, double h, SolidState st) {
     dWorldQuickStep(run->world, h);
     return;
   }
+  if (run->tree_on) {
+    if (sim_run_tree_step(run, h) == 0) {
+      run->tree_steps++;
+      return;
+    }
+    /* declined (nothing changed): ODE's solve, with the joints enabled for it */
+    run->tree_declined++;
+    sim_run_tree_hinges(run, 1);
+    sim_run_contact_ode_joints(run);
+  }
   dMessageFunction *old = dGetMessageHandler();
   dSetMessageHandler(ode_message);
   lcp_failed = 0;
   dWorldStep(run->world, h);
   dSetMessageHandler(old);
-  if (!lcp_failed) return;
-  restore_state(run, st);
-  dWorldQuickStep(run->world, h);
-  run->m.solver_fallbacks++;
+  if (lcp_failed) {
+    restore_state(run, st);
+    dWorldQuickStep(run->world, h);
+    run->m.solver_fallbacks++;
+  }
+  if (run->tree_on) {
+    sim_run_tree_hinges(run, 0);
+    dJointGroupEmpty(run->rigid_group);
+  }
 }
 
 /* one step of ODE's solver, and the torque each motor row applied. Motor rows and rigid

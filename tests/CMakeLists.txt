@@ -78,6 +78,8 @@ roverlab_test(test_motor sim/test_motor.c)
 add_test(NAME sim_motor_rows COMMAND test_motor)
 roverlab_test(test_contact_rows sim/test_contact_rows.c)
 add_test(NAME sim_contact_rows COMMAND test_contact_rows)
+roverlab_test(test_tree_solve sim/test_tree_solve.c)
+add_test(NAME sim_tree_solve COMMAND test_tree_solve)
 
 # the executable on bad input, and a program built against the installed library
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/cli.cmake)
@@ -119,7 +121,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/report/report.cmake)
 foreach(t test_interleave test_noalloc test_power test_rock test_scenarios
           test_soft_soil test_soil_load test_soil_soak test_statics test_step test_template
           test_tipover test_wheel_model test_convergence test_dt_sweep test_motor
-          test_contact_rows)
+          test_contact_rows test_tree_solve)
   if(TARGET ${t})
     target_link_libraries(${t} PRIVATE roverlab_sim_internal)
   endif()

@@ -356,6 +356,8 @@ typedef struct SimRunOptions {
   int unchecked_step;     /* accept a step beyond sim_rover_dt_max (tests of the checks) */
   int strict_step;        /* a scenario step beyond sim_rover_dt_max is an error; otherwise the
                              run divides it down to the bound (metrics dt_s says) */
+  int ode_solve;          /* the direct solve by ODE's dWorldStep at every step instead of the
+                             rover's tree (tests and benchmarks compare the two) */
 } SimRunOptions;
 
 /* the largest time step [s] the rover's explicit loops stay stable at (the wheel speed loops

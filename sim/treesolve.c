@@ -1,0 +1,573 @@
+/* treesolve.c - the constraint problem of a tree of bodies by a block Cholesky factorization
+ * without fill, and its bounded rows by pivoting on their Schur complement (treesolve.h).
+ *
+ * Groups: body b's rows to the world W(b) and its rows to its parent E(b). With pos[b] the
+ * body's place in a post-order walk, W(b) is group 2 pos[b] and E(b) group 2 pos[b] + 1. Two
+ * groups share a block of A when they share a body; eliminating a group only updates blocks
+ * between the later groups it shares a body with, and these share a body with each other
+ * (the parent's groups and the later siblings' edges), so the factor's blocks are A's. */
+#include "treesolve.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define LCP_MAX_PASSES 200
+#define LCP_BLOCK_PASSES 8 /* passes that move every violating row at once, then one at a time */
+
+struct SimTree {
+  int nb, max_rows, ng;
+  int *parent, *pos;          /* per body */
+  int *nnb, *nbr;             /* per group: the later groups sharing a body (ng x 3 + siblings) */
+  int nbr_stride;
+  /* per solve */
+  int *gsize, *goff, *gfill;  /* group sizes, offsets in the unbounded order, rows placed */
+  int *row_group, *row_at;    /* per row: group (-1: bounded), place in U or in B */
+  int *u_row, *b_row;         /* unbounded rows in group order; bounded rows */
+  int nu, nbnd;
+  double **blk;               /* ng x ng: block (k, g), k >= g, m_k x m_g row-major */
+  double *arena;
+  size_t arena_cap, arena_used;
+  double *jm;                 /* per row and slot: M^-1 J^T (6) */
+  double *rhs;                /* per row: b */
+  int *inc_start, *inc;       /* per body: incident rows (row * 2 + slot) */
+  double *z, *aub, *x, *s, *rb, *lb, *work, *sff; /* the bounded rows' problem */
+  int *state, *fset;
+  int last_passes;
+};
+
+static void *zalloc(size_t n, size_t size) { return calloc(n ? n : 1, size); }
+
+void sim_tree_free(SimTree *t) {
+  if (!t) return;
+  free(t->parent);
+  free(t->pos);
+  free(t->nnb);
+  free(t->nbr);
+  free(t->gsize);
+  free(t->goff);
+  free(t->gfill);
+  free(t->row_group);
+  free(t->row_at);
+  free(t->u_row);
+  free(t->b_row);
+  free(t->blk);
+  free(t->arena);
+  free(t->jm);
+  free(t->rhs);
+  free(t->inc_start);
+  free(t->inc);
+  free(t->z);
+  free(t->aub);
+  free(t->x);
+  free(t->s);
+  free(t->rb);
+  free(t->lb);
+  free(t->work);
+  free(t->sff);
+  free(t->state);
+  free(t->fset);
+  free(t);
+}
+
+/* bounded rows the pivoting takes at most (more: the solve declines, the caller falls back) */
+#define TREE_MAX_BOUNDED 192
+
+SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
+  if (nbody <= 0 || max_rows <= 0) return NULL;
+  SimTree *t = calloc(1, sizeof *t);
+  if (!t) return NULL;
+  t->nb = nbody;
+  t->max_rows = max_rows;
+  t->ng = 2 * nbody;
+  t->nbr_stride = nbody + 3;
+  t->parent = zalloc((size_t)nbody, sizeof(int));
+  t->pos = zalloc((size_t)nbody, sizeof(int));
+  t->nnb = zalloc((size_t)t->ng, sizeof(int));
+  t->nbr = zalloc((size_t)t->ng * (size_t)t->nbr_stride, sizeof(int));
+  int *order = zalloc((size_t)nbody, sizeof(int)), *stack = zalloc((size_t)nbody, sizeof(int));
+  int *done = zalloc((size_t)nbody, sizeof(int));
+  if (!t->parent || !t->pos || !t->nnb || !t->nbr || !order || !stack || !done) goto fail;
+  for (int b = 0; b < nbody; b++) {
+    t->parent[b] = parent[b];
+    if (parent[b] < -1 || parent[b] >= nbody || parent[b] == b) goto fail;
+  }
+  /* each body's ancestors must end at a root within nbody steps: no cycle */
+  for (int b = 0; b < nbody; b++) {
+    int a = b, n = 0;
+    while (a >= 0 && n <= nbody) a = t->parent[a], n++;
+    if (a >= 0) goto fail;
+  }
+  /* post-order: a body after all its children (repeatedly take a body whose children are
+   * all placed, in index order) */
+  int placed = 0;
+  while (placed < nbody) {
+    int progress = 0;
+    for (int b = 0; b < nbody; b++) {
+      if (done[b]) continue;
+      int ready = 1;
+      for (int c = 0; c < nbody && ready; c++)
+        if (t->parent[c] == b && !done[c]) ready = 0;
+      if (!ready) continue;
+      done[b] = 1;
+      t->pos[b] = placed;
+      order[placed++] = b;
+      progress = 1;
+    }
+    if (!progress) goto fail;
+  }
+  /* later neighbours: W(b) -> E(b); E(b) -> W(p), E(p), E(later siblings) */
+  for (int b = 0; b < nbody; b++) {
+    int gw = 2 * t->pos[b], ge = gw + 1, *nw = t->nbr + (size_t)gw * t->nbr_stride;
+    int *ne = t->nbr + (size_t)ge * t->nbr_stride;
+    nw[t->nnb[gw]++] = ge;
+    int p = t->parent[b];
+    if (p < 0) continue;
+    /* in increasing group order: later siblings' edges (placed before p), then p's groups */
+    for (int k = t->pos[b] + 1; k < t->pos[p]; k++)
+      if (t->parent[order[k]] == p) ne[t->nnb[ge]++] = 2 * k + 1;
+    ne[t->nnb[ge]++] = 2 * t->pos[p];
+    ne[t->nnb[ge]++] = 2 * t->pos[p] + 1;
+  }
+  free(order);
+  free(stack);
+  free(done);
+  order = stack = done = NULL;
+  size_t R = (size_t)max_rows, G = (size_t)t->ng, B = TREE_MAX_BOUNDED;
+  t->gsize = zalloc(G, sizeof(int));
+  t->goff = zalloc(G + 1, sizeof(int));
+  t->gfill = zalloc(G, sizeof(int));
+  t->row_group = zalloc(R, sizeof(int));
+  t->row_at = zalloc(R, sizeof(int));
+  t->u_row = zalloc(R, sizeof(int));
+  t->b_row = zalloc(B, sizeof(int));
+  t->blk = zalloc(G * G, sizeof(double *));
+  t->arena_cap = 1u << 18; /* doubles: 2 MiB, for rovers of dozens of bodies and contacts */
+  t->arena = zalloc(t->arena_cap, sizeof(double));
+  t->jm = zalloc(R * 12, sizeof(double));
+  t->rhs = zalloc(R, sizeof(double));
+  t->inc_start = zalloc((size_t)nbody + 1, sizeof(int));
+  t->inc = zalloc(2 * R, sizeof(int));
+  t->z = zalloc(R, sizeof(double));
+  t->aub = zalloc(R * B, sizeof(double));
+  t->x = zalloc(R * B, sizeof(double));
+  t->s = zalloc(B * B, sizeof(double));
+  t->rb = zalloc(B, sizeof(double));
+  t->lb = zalloc(B, sizeof(double));
+  t->work = zalloc(4 * B, sizeof(double));
+  t->sff = zalloc(B * B, sizeof(double));
+  t->state = zalloc(B, sizeof(int));
+  t->fset = zalloc(B, sizeof(int));
+  if (!t->gsize || !t->goff || !t->gfill || !t->row_group || !t->row_at || !t->u_row ||
+      !t->b_row || !t->blk || !t->arena || !t->jm || !t->rhs || !t->inc_start || !t->inc ||
+      !t->z || !t->aub || !t->x || !t->s || !t->rb || !t->lb || !t->work || !t->sff ||
+      !t->state || !t->fset)
+    goto fail;
+  return t;
+fail:
+  free(order);
+  free(stack);
+  free(done);
+  sim_tree_free(t);
+  return NULL;
+}
+
+int sim_tree_row_hold(const SimTree *t, int i) {
+  return t->row_group[i] >= 0 ? 0 : t->state[t->row_at[i]];
+}
+
+void sim_tree_last(const SimTree *t, int *bounded, int *passes) {
+  if (bounded) *bounded = t->nbnd;
+  if (passes) *passes = t->last_passes;
+}
+
+static double dot6(const double *a, const double *b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5];
+}
+
+static int is_bounded(const SimTreeRow *r) {
+  return r->findex >= 0 || r->lo > -INFINITY || r->hi < INFINITY;
+}
+
+/* in-place Cholesky of the n x n row-major matrix a (lower triangle used and written);
+ * -1 when it is not positive definite */
+static int chol(double *a, int n, int lda) {
+  for (int j = 0; j < n; j++) {
+    double d = a[j * lda + j];
+    for (int k = 0; k < j; k++) d -= a[j * lda + k] * a[j * lda + k];
+    if (!(d > 0)) return -1;
+    d = sqrt(d);
+    a[j * lda + j] = d;
+    for (int i = j + 1; i < n; i++) {
+      double s = a[i * lda + j];
+      for (int k = 0; k < j; k++) s -= a[i * lda + k] * a[j * lda + k];
+      a[i * lda + j] = s / d;
+    }
+  }
+  return 0;
+}
+
+/* y <- L^-1 y for ncol columns (y: n x ncol row-major) */
+static void lsolve(const double *l, int n, int lda, double *y, int ncol) {
+  for (int i = 0; i < n; i++) {
+    double *yi = y + (size_t)i * ncol;
+    for (int k = 0; k < i; k++) {
+      double lik = l[i * lda + k];
+      const double *yk = y + (size_t)k * ncol;
+      for (int c = 0; c < ncol; c++) yi[c] -= lik * yk[c];
+    }
+    double d = l[i * lda + i];
+    for (int c = 0; c < ncol; c++) yi[c] /= d;
+  }
+}
+
+/* y <- L^-T y */
+static void ltsolve(const double *l, int n, int lda, double *y, int ncol) {
+  for (int i = n - 1; i >= 0; i--) {
+    double *yi = y + (size_t)i * ncol;
+    for (int k = i + 1; k < n; k++) {
+      double lki = l[k * lda + i];
+      const double *yk = y + (size_t)k * ncol;
+      for (int c = 0; c < ncol; c++) yi[c] -= lki * yk[c];
+    }
+    double d = l[i * lda + i];
+    for (int c = 0; c < ncol; c++) yi[c] /= d;
+  }
+}
+
+static double *block(SimTree *t, int k, int g) { return t->blk[(size_t)k * t->ng + g]; }
+
+/* y <- L^-1 y (A_UU = L L^T), y: nu x ncol row-major in the unbounded order */
+static void tree_forward(SimTree *t, double *y, int ncol) {
+  for (int g = 0; g < t->ng; g++) {
+    int m = t->gsize[g];
+    if (!m) continue;
+    double *yg = y + (size_t)t->goff[g] * ncol;
+    lsolve(block(t, g, g), m, m, yg, ncol);
+    const int *nb = t->nbr + (size_t)g * t->nbr_stride;
+    for (int q = 0; q < t->nnb[g]; q++) {
+      int k = nb[q], mk = t->gsize[k];
+      if (!mk) continue;
+      const double *lkg = block(t, k, g);
+      double *yk = y + (size_t)t->goff[k] * ncol;
+      for (int i = 0; i < mk; i++)
+        for (int j = 0; j < m; j++) {
+          double l = lkg[i * m + j];
+          for (int c = 0; c < ncol; c++) yk[(size_t)i * ncol + c] -= l * yg[(size_t)j * ncol + c];
+        }
+    }
+  }
+}
+
+/* y <- L^-T y */
+static void tree_backward(SimTree *t, double *y, int ncol) {
+  for (int g = t->ng - 1; g >= 0; g--) {
+    int m = t->gsize[g];
+    if (!m) continue;
+    double *yg = y + (size_t)t->goff[g] * ncol;
+    const int *nb = t->nbr + (size_t)g * t->nbr_stride;
+    for (int q = 0; q < t->nnb[g]; q++) {
+      int k = nb[q], mk = t->gsize[k];
+      if (!mk) continue;
+      const double *lkg = block(t, k, g);
+      const double *yk = y + (size_t)t->goff[k] * ncol;
+      for (int i = 0; i < mk; i++)
+        for (int j = 0; j < m; j++) {
+          double l = lkg[i * m + j];
+          for (int c = 0; c < ncol; c++) yg[(size_t)j * ncol + c] -= l * yk[(size_t)i * ncol + c];
+        }
+    }
+    ltsolve(block(t, g, g), m, m, yg, ncol);
+  }
+}
+
+/* the bounded rows' problem S l = r + w with their bounds (treesolve.h), by pivoting on the
+ * set of rows held at a bound: the free rows are solved exactly for the held ones, and rows
+ * that end beyond a bound, or held with w of the wrong sign, change sides (all at once for the
+ * first passes, then the worst one alone). Friction bounds follow the normal rows' current
+ * values. 0, or -2 when the passes run out or a free set is singular. */
+static int lcp(SimTree *t, const SimTreeRow *rows, int n, double *l) {
+  const double *S = t->s, *r = t->rb;
+  int *st = t->state, *fs = t->fset;
+  double *lo = t->work, *hi = t->work + n, *w = t->work + 2 * n, *y = t->work + 3 * n;
+  for (int q = 0; q < n; q++) {
+    const SimTreeRow *rw = &rows[t->b_row[q]];
+    st[q] = rw->hold >= 0 && rw->hold <= 2 ? rw->hold : 0;
+    l[q] = rw->guess;
+  }
+  for (int pass = 0; pass < LCP_MAX_PASSES; pass++) {
+    t->last_passes = pass + 1;
+    /* bounds now (friction: from its normal row's value of the last pass) */
+    for (int q = 0; q < n; q++) {
+      const SimTreeRow *rw = &rows[t->b_row[q]];
+      double sc = 1.0;
+      if (rw->findex >= 0) sc = fabs(l[t->row_at[rw->findex]]);
+      lo[q] = rw->lo * sc;
+      hi[q] = rw->hi * sc;
+      if (st[q] == 1) l[q] = lo[q];
+      if (st[q] == 2) l[q] = hi[q];
+    }
+    /* the free rows for the held ones */
+    int nf = 0;
+    for (int q = 0; q < n; q++)
+      if (st[q] == 0) fs[nf++] = q;
+    for (int a = 0; a < nf; a++) {
+      int qa = fs[a];
+      double v = r[qa];
+      for (int q = 0; q < n; q++)
+        if (st[q]) v -= S[qa * n + q] * l[q];
+      y[a] = v;
+      for (int b = 0; b <= a; b++) t->sff[a * nf + b] = S[qa * n + fs[b]];
+    }
+    if (nf) {
+      if (chol(t->sff, nf, nf) != 0) return -2;
+      lsolve(t->sff, nf, nf, y, 1);
+      ltsolve(t->sff, nf, nf, y, 1);
+      for (int a = 0; a < nf; a++) l[fs[a]] = y[a];
+    }
+    for (int q = 0; q < n; q++) {
+      double v = -r[q];
+      for (int p = 0; p < n; p++) v += S[q * n + p] * l[p];
+      w[q] = v;
+    }
+    /* violations: a free row beyond a bound goes to it, a held row whose w pushes it back
+     * inside is freed, a held friction row whose bound moved with its normal row is moved */
+    int worst = -1, nviol = 0;
+    double worst_v = 0;
+    for (int q = 0; q < n; q++) {
+      const SimTreeRow *rw = &rows[t->b_row[q]];
+      double sc = rw->findex >= 0 ? fabs(l[t->row_at[rw->findex]]) : 1.0;
+      double lq = rw->lo * sc, hq = rw->hi * sc;
+      double tol_l = 1e-9 * (1.0 + fabs(l[q])), tol_w = 1e-9 * (1.0 + fabs(r[q]));
+      double v = 0;
+      int to = st[q];
+      if (st[q] == 0) {
+        if (l[q] < lq - tol_l) v = (lq - l[q]) / tol_l, to = 1;
+        else if (l[q] > hq + tol_l) v = (l[q] - hq) / tol_l, to = 2;
+      } else if (st[q] == 1) {
+        if (w[q] < -tol_w) v = -w[q] / tol_w, to = 0;
+        else if (fabs(lq - lo[q]) > tol_l) v = fabs(lq - lo[q]) / tol_l;
+      } else {
+        if (w[q] > tol_w) v = w[q] / tol_w, to = 0;
+        else if (fabs(hq - hi[q]) > tol_l) v = fabs(hq - hi[q]) / tol_l;
+      }
+      fs[q] = to;
+      if (v <= 0) continue;
+      nviol++;
+      if (v > worst_v) worst_v = v, worst = q;
+    }
+    if (!nviol) return 0;
+    if (pass < LCP_BLOCK_PASSES) {
+      for (int q = 0; q < n; q++) st[q] = fs[q];
+    } else {
+      st[worst] = fs[worst];
+    }
+  }
+  return -2;
+}
+
+int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *inv_m,
+                   const double (*inv_I)[9], const double (*vh)[6], double h, double *lambda) {
+  if (nrow > t->max_rows) return -1;
+  int ng = t->ng, nb = t->nb;
+  double rh = 1.0 / h;
+  /* classify: a group for each unbounded row, the bounded ones apart */
+  memset(t->gsize, 0, (size_t)ng * sizeof(int));
+  t->nbnd = 0;
+  for (int i = 0; i < nrow; i++) {
+    const SimTreeRow *r = &rows[i];
+    int a = r->body[0], b = r->body[1];
+    if (a < 0 || a >= nb || b >= nb) return -1;
+    int g;
+    if (b < 0) g = 2 * t->pos[a];
+    else if (t->parent[a] == b) g = 2 * t->pos[a] + 1;
+    else if (t->parent[b] == a) g = 2 * t->pos[b] + 1;
+    else return -1;
+    if (is_bounded(r)) {
+      if (t->nbnd >= TREE_MAX_BOUNDED) return -1;
+      t->row_group[i] = -1;
+      t->row_at[i] = t->nbnd;
+      t->b_row[t->nbnd++] = i;
+    } else {
+      t->row_group[i] = g;
+      t->gsize[g]++;
+    }
+  }
+  for (int q = 0; q < t->nbnd; q++) { /* friction rows follow bounded normal rows */
+    int f = rows[t->b_row[q]].findex;
+    if (f >= 0 && (f >= nrow || t->row_group[f] >= 0)) return -1;
+  }
+  t->goff[0] = 0;
+  for (int g = 0; g < ng; g++) t->goff[g + 1] = t->goff[g] + t->gsize[g], t->gfill[g] = 0;
+  t->nu = t->goff[ng];
+  for (int i = 0; i < nrow; i++) {
+    int g = t->row_group[i];
+    if (g < 0) continue;
+    t->row_at[i] = t->goff[g] + t->gfill[g]++;
+    t->u_row[t->row_at[i]] = i;
+  }
+  /* blocks: (g, g) and (k, g) for the later groups k sharing a body */
+  t->arena_used = 0;
+  for (int g = 0; g < ng; g++) {
+    int m = t->gsize[g];
+    if (!m) continue;
+    size_t need = (size_t)m * m;
+    const int *nbr = t->nbr + (size_t)g * t->nbr_stride;
+    for (int q = 0; q < t->nnb[g]; q++) need += (size_t)t->gsize[nbr[q]] * m;
+    if (t->arena_used + need > t->arena_cap) return -1;
+    double *p = t->arena + t->arena_used;
+    memset(p, 0, need * sizeof(double));
+    t->arena_used += need;
+    t->blk[(size_t)g * ng + g] = p;
+    p += (size_t)m * m;
+    for (int q = 0; q < t->nnb[g]; q++) {
+      int k = nbr[q];
+      t->blk[(size_t)k * ng + g] = t->gsize[k] ? p : NULL;
+      p += (size_t)t->gsize[k] * m;
+    }
+  }
+  /* M^-1 J^T per row and slot, and the right-hand side b = c / h - J (v / h + M^-1 f) */
+  for (int i = 0; i < nrow; i++) {
+    const SimTreeRow *r = &rows[i];
+    double b = r->c * rh;
+    for (int s = 0; s < 2; s++) {
+      int bd = r->body[s];
+      if (bd < 0) continue;
+      const double *J = r->J[s], *I = inv_I[bd];
+      double *jm = t->jm + (size_t)i * 12 + 6 * s;
+      for (int k = 0; k < 3; k++) jm[k] = inv_m[bd] * J[k];
+      for (int k = 0; k < 3; k++) jm[3 + k] = I[3 * k] * J[3] + I[3 * k + 1] * J[4] + I[3 * k + 2] * J[5];
+      b -= dot6(J, vh[bd]);
+    }
+    t->rhs[i] = b;
+  }
+  /* incidence: the rows at each body */
+  memset(t->inc_start, 0, (size_t)(nb + 1) * sizeof(int));
+  for (int i = 0; i < nrow; i++)
+    for (int s = 0; s < 2; s++)
+      if (rows[i].body[s] >= 0) t->inc_start[rows[i].body[s] + 1]++;
+  for (int b = 0; b < nb; b++) t->inc_start[b + 1] += t->inc_start[b];
+  {
+    int *fill = t->gfill; /* reused: per body fill count (nb <= ng) */
+    memset(fill, 0, (size_t)nb * sizeof(int));
+    for (int i = 0; i < nrow; i++)
+      for (int s = 0; s < 2; s++) {
+        int bd = rows[i].body[s];
+        if (bd >= 0) t->inc[t->inc_start[bd] + fill[bd]++] = 2 * i + s;
+      }
+  }
+  /* A_UU: per body, every pair of its unbounded rows */
+  for (int bd = 0; bd < nb; bd++) {
+    for (int x = t->inc_start[bd]; x < t->inc_start[bd + 1]; x++) {
+      int i = t->inc[x] >> 1, si = t->inc[x] & 1, gi = t->row_group[i];
+      if (gi < 0) continue;
+      const double *jmi = t->jm + (size_t)i * 12 + 6 * si;
+      int ri = t->row_at[i] - t->goff[gi];
+      for (int y = t->inc_start[bd]; y < t->inc_start[bd + 1]; y++) {
+        int j = t->inc[y] >> 1, sj = t->inc[y] & 1, gj = t->row_group[j];
+        if (gj < 0 || gj > gi) continue;
+        int rj = t->row_at[j] - t->goff[gj];
+        if (gj == gi && rj > ri) continue;
+        block(t, gi, gj)[ri * t->gsize[gj] + rj] += dot6(jmi, rows[j].J[sj]);
+      }
+    }
+  }
+  for (int i = 0; i < nrow; i++) {
+    int g = t->row_group[i];
+    if (g < 0) continue;
+    int ri = t->row_at[i] - t->goff[g];
+    block(t, g, g)[ri * t->gsize[g] + ri] += rows[i].cfm * rh;
+  }
+  /* factor, group by group */
+  for (int g = 0; g < ng; g++) {
+    int m = t->gsize[g];
+    if (!m) continue;
+    double *d = block(t, g, g);
+    if (chol(d, m, m) != 0) return -2;
+    const int *nbr = t->nbr + (size_t)g * t->nbr_stride;
+    for (int q = 0; q < t->nnb[g]; q++) {
+      int k = nbr[q], mk = t->gsize[k];
+      if (!mk) continue;
+      double *a = block(t, k, g);
+      for (int i = 0; i < mk; i++) /* L_kg = A_kg L_gg^-T, row by row */
+        for (int j = 0; j < m; j++) {
+          double s = a[i * m + j];
+          for (int c = 0; c < j; c++) s -= a[i * m + c] * d[j * m + c];
+          a[i * m + j] = s / d[j * m + j];
+        }
+    }
+    for (int q = 0; q < t->nnb[g]; q++) {
+      int k = nbr[q], mk = t->gsize[k];
+      if (!mk) continue;
+      const double *lk = block(t, k, g);
+      for (int p = 0; p <= q; p++) {
+        int l = nbr[p], ml = t->gsize[l];
+        if (!ml) continue;
+        const double *ll = block(t, l, g);
+        double *akl = block(t, k, l);
+        for (int i = 0; i < mk; i++)
+          for (int j = 0; j < ml; j++) {
+            if (k == l && j > i) break;
+            double s = 0;
+            for (int c = 0; c < m; c++) s += lk[i * m + c] * ll[j * m + c];
+            akl[i * ml + j] -= s;
+          }
+      }
+    }
+  }
+  /* y = L^-1 b_U; with no bounded rows the unbounded ones are L^-T y */
+  for (int u = 0; u < t->nu; u++) t->z[u] = t->rhs[t->u_row[u]];
+  tree_forward(t, t->z, 1);
+  int n = t->nbnd;
+  t->last_passes = 0;
+  if (n) {
+    /* A_UB (nu x n) and A_BB into S; Y = L^-1 A_UB; S -= Y^T Y (the Schur complement
+     * A_BB - A_BU A_UU^-1 A_UB) and r = b_B - Y^T y */
+    memset(t->aub, 0, (size_t)t->nu * n * sizeof(double));
+    memset(t->s, 0, (size_t)n * n * sizeof(double));
+    for (int bd = 0; bd < nb; bd++)
+      for (int x = t->inc_start[bd]; x < t->inc_start[bd + 1]; x++) {
+        int j = t->inc[x] >> 1, sj = t->inc[x] & 1;
+        if (t->row_group[j] >= 0) continue;
+        int qj = t->row_at[j];
+        const double *jmj = t->jm + (size_t)j * 12 + 6 * sj;
+        for (int y = t->inc_start[bd]; y < t->inc_start[bd + 1]; y++) {
+          int i = t->inc[y] >> 1, si = t->inc[y] & 1;
+          double v = dot6(jmj, rows[i].J[si]);
+          if (t->row_group[i] >= 0) t->aub[(size_t)t->row_at[i] * n + qj] += v;
+          else t->s[(size_t)t->row_at[i] * n + qj] += v;
+        }
+      }
+    for (int q = 0; q < n; q++) t->s[(size_t)q * n + q] += rows[t->b_row[q]].cfm * rh;
+    memcpy(t->x, t->aub, (size_t)t->nu * n * sizeof(double));
+    tree_forward(t, t->x, n);
+    for (int q = 0; q < n; q++) t->rb[q] = t->rhs[t->b_row[q]];
+    for (int u = 0; u < t->nu; u++) {
+      const double *yu = t->x + (size_t)u * n;
+      double zu = t->z[u];
+      for (int q = 0; q < n; q++) {
+        double yq = yu[q];
+        if (yq == 0) continue;
+        t->rb[q] -= yq * zu;
+        double *sq = t->s + (size_t)q * n;
+        for (int p = 0; p <= q; p++) sq[p] -= yq * yu[p];
+      }
+    }
+    for (int q = 0; q < n; q++)
+      for (int p = 0; p < q; p++) t->s[(size_t)p * n + q] = t->s[(size_t)q * n + p];
+    int rc = lcp(t, rows, n, t->lb);
+    if (rc) return rc;
+    /* the unbounded rows for the bounded ones: A_UU l_U = b_U - A_UB l_B */
+    for (int u = 0; u < t->nu; u++) {
+      double v = t->rhs[t->u_row[u]];
+      const double *au = t->aub + (size_t)u * n;
+      for (int p = 0; p < n; p++) v -= au[p] * t->lb[p];
+      t->z[u] = v;
+    }
+    tree_forward(t, t->z, 1);
+  }
+  tree_backward(t, t->z, 1);
+  for (int i = 0; i < nrow; i++)
+    lambda[i] = t->row_group[i] >= 0 ? t->z[t->row_at[i]] : t->lb[t->row_at[i]];
+  return 0;
+}
