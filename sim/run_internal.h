@@ -190,7 +190,7 @@ typedef struct SimRun {
   int tree_prev_hold[SIM_TREE_CONTACTS][3];
   double tree_prev_guess[SIM_TREE_CONTACTS][3];
   double tree_stat[3]; /* sums over tree steps: rows, bounded rows, pivoting passes */
-  long tree_steps, tree_declined; /* steps solved on the tree; steps it left to ODE */
+  long tree_steps, tree_declined, tree_frozen; /* and solves whose friction bounds froze */ /* steps solved on the tree; steps it left to ODE */
   unsigned long ode_seed; /* ODE's random state for this run (QuickStep reorders rows with it) */
 } SimRun;
 

@@ -366,8 +366,9 @@ int sim_run_tree_step(SimRun *run, double h) {
                      (const double(*)[6])vh, h, run->tree_lambda))
     return -1;
   {
-    int nbd, np;
-    sim_tree_last(run->tree, &nbd, &np);
+    int nbd, np, fr;
+    sim_tree_last(run->tree, &nbd, &np, &fr);
+    run->tree_frozen += fr;
     run->tree_stat[0] += n;
     run->tree_stat[1] += nbd;
     run->tree_stat[2] += np;

@@ -12,8 +12,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define LCP_MAX_PASSES 200
+#define LCP_MAX_PASSES 400
 #define LCP_BLOCK_PASSES 8 /* passes that move every violating row at once, then one at a time */
+#define LCP_FREEZE_PASSES 60 /* passes after which friction bounds stay at the pushes they have */
 
 struct SimTree {
   int nb, max_rows, ng;
@@ -33,7 +34,7 @@ struct SimTree {
   int *inc_start, *inc;       /* per body: incident rows (row * 2 + slot) */
   double *z, *aub, *x, *s, *rb, *lb, *work, *sff; /* the bounded rows' problem */
   int *state, *fset;
-  int last_passes;
+  int last_passes, last_frozen;
 };
 
 static void *zalloc(size_t n, size_t size) { return calloc(n ? n : 1, size); }
@@ -176,9 +177,10 @@ int sim_tree_row_hold(const SimTree *t, int i) {
   return t->row_group[i] >= 0 ? 0 : t->state[t->row_at[i]];
 }
 
-void sim_tree_last(const SimTree *t, int *bounded, int *passes) {
+void sim_tree_last(const SimTree *t, int *bounded, int *passes, int *frozen) {
   if (bounded) *bounded = t->nbnd;
   if (passes) *passes = t->last_passes;
+  if (frozen) *frozen = t->nbnd ? t->last_frozen : 0;
 }
 
 static double dot6(const double *a, const double *b) {
@@ -295,15 +297,20 @@ static int lcp(SimTree *t, const SimTreeRow *rows, int n, double *l) {
     st[q] = rw->hold >= 0 && rw->hold <= 2 ? rw->hold : 0;
     l[q] = rw->guess;
   }
+  t->last_frozen = 0;
   for (int pass = 0; pass < LCP_MAX_PASSES; pass++) {
     t->last_passes = pass + 1;
-    /* bounds now (friction: from its normal row's value of the last pass) */
+    int frozen = pass >= LCP_FREEZE_PASSES;
+    t->last_frozen = frozen;
+    /* bounds now (friction: from its normal row's value of the last pass, until frozen) */
     for (int q = 0; q < n; q++) {
       const SimTreeRow *rw = &rows[t->b_row[q]];
-      double sc = 1.0;
-      if (rw->findex >= 0) sc = fabs(l[t->row_at[rw->findex]]);
-      lo[q] = rw->lo * sc;
-      hi[q] = rw->hi * sc;
+      if (pass <= LCP_FREEZE_PASSES) {
+        double sc = 1.0;
+        if (rw->findex >= 0) sc = fabs(l[t->row_at[rw->findex]]);
+        lo[q] = rw->lo * sc;
+        hi[q] = rw->hi * sc;
+      }
       if (st[q] == 1) l[q] = lo[q];
       if (st[q] == 2) l[q] = hi[q];
     }
@@ -337,7 +344,7 @@ static int lcp(SimTree *t, const SimTreeRow *rows, int n, double *l) {
     for (int q = 0; q < n; q++) {
       const SimTreeRow *rw = &rows[t->b_row[q]];
       double sc = rw->findex >= 0 ? fabs(l[t->row_at[rw->findex]]) : 1.0;
-      double lq = rw->lo * sc, hq = rw->hi * sc;
+      double lq = frozen ? lo[q] : rw->lo * sc, hq = frozen ? hi[q] : rw->hi * sc;
       double tol_l = 1e-9 * (1.0 + fabs(l[q])), tol_w = 1e-9 * (1.0 + fabs(r[q]));
       double v = 0;
       int to = st[q];
@@ -354,7 +361,9 @@ static int lcp(SimTree *t, const SimTreeRow *rows, int n, double *l) {
       fs[q] = to;
       if (v <= 0) continue;
       nviol++;
-      if (v > worst_v) worst_v = v, worst = q;
+      /* the worst while bounds move; then the first (Murty's least index: it ends on a box
+       * problem with a positive definite matrix) */
+      if (frozen ? worst < 0 : v > worst_v) worst_v = v, worst = q;
     }
     if (!nviol) return 0;
     if (pass < LCP_BLOCK_PASSES) {

@@ -47,7 +47,10 @@ int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *i
 /* where the last solve left row i: 0 within its bounds (or unbounded), 1 at lo, 2 at hi */
 int sim_tree_row_hold(const SimTree *t, int i);
 
-/* the last solve's count of bounded rows and pivoting passes (benchmarks, tests) */
-void sim_tree_last(const SimTree *t, int *bounded, int *passes);
+/* the last solve's count of bounded rows and pivoting passes (benchmarks, tests), and 1 when
+ * its friction bounds stopped following the pushes (after LCP_FREEZE_PASSES passes without
+ * settling: the friction bounds are then those of the pushes of that pass, as ODE's are those
+ * of the pushes its solve has when it reaches the friction rows) */
+void sim_tree_last(const SimTree *t, int *bounded, int *passes, int *frozen);
 
 #endif

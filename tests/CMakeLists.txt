@@ -79,6 +79,8 @@ add_test(NAME sim_motor_rows COMMAND test_motor)
 roverlab_test(test_contact_rows sim/test_contact_rows.c)
 add_test(NAME sim_contact_rows COMMAND test_contact_rows)
 roverlab_test(test_tree_solve sim/test_tree_solve.c)
+roverlab_test(test_treesolve sim/test_treesolve.c)
+add_test(NAME sim_treesolve COMMAND test_treesolve)
 add_test(NAME sim_tree_solve COMMAND test_tree_solve)
 
 # the executable on bad input, and a program built against the installed library
@@ -121,7 +123,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/report/report.cmake)
 foreach(t test_interleave test_noalloc test_power test_rock test_scenarios
           test_soft_soil test_soil_load test_soil_soak test_statics test_step test_template
           test_tipover test_wheel_model test_convergence test_dt_sweep test_motor
-          test_contact_rows test_tree_solve)
+          test_contact_rows test_tree_solve test_treesolve)
   if(TARGET ${t})
     target_link_libraries(${t} PRIVATE roverlab_sim_internal)
   endif()
