@@ -34,6 +34,9 @@ struct SimTree {
   int *inc_start, *inc;       /* per body: incident rows (row * 2 + slot) */
   double *z, *aub, *x, *s, *rb, *lb, *work, *sff; /* the bounded rows' problem */
   int *state, *fset;
+  int *lo_pos;                /* per body: the first place of its subtree in the walk */
+  int *col0, *col1;           /* per group: the bounded columns that can be nonzero in it */
+  int *bkey, *bsorted;        /* bounded rows: place of their deeper body; sorted order */
   int last_passes, last_frozen;
 };
 
@@ -67,10 +70,17 @@ void sim_tree_free(SimTree *t) {
   free(t->work);
   free(t->sff);
   free(t->state);
+  free(t->lo_pos);
+  free(t->col0);
+  free(t->col1);
+  free(t->bkey);
+  free(t->bsorted);
   free(t->fset);
   free(t);
 }
 
+/* bodies the walk's counting sort holds on the stack */
+#define SIM_TREE_MAX_WALK 256
 /* bounded rows the pivoting takes at most (more: the solve declines, the caller falls back) */
 #define TREE_MAX_BOUNDED 192
 
@@ -117,6 +127,14 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
     }
     if (!progress) goto fail;
   }
+  /* each subtree is a run of the walk ending at its root */
+  t->lo_pos = zalloc((size_t)nbody, sizeof(int));
+  if (!t->lo_pos) goto fail;
+  for (int k = 0; k < nbody; k++) t->lo_pos[order[k]] = k;
+  for (int k = 0; k < nbody; k++) {
+    int b = order[k], p = t->parent[b];
+    if (p >= 0 && t->lo_pos[b] < t->lo_pos[p]) t->lo_pos[p] = t->lo_pos[b];
+  }
   /* later neighbours: W(b) -> E(b); E(b) -> W(p), E(p), E(later siblings) */
   for (int b = 0; b < nbody; b++) {
     int gw = 2 * t->pos[b], ge = gw + 1, *nw = t->nbr + (size_t)gw * t->nbr_stride;
@@ -159,10 +177,14 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
   t->sff = zalloc(B * B, sizeof(double));
   t->state = zalloc(B, sizeof(int));
   t->fset = zalloc(B, sizeof(int));
+  t->col0 = zalloc(G, sizeof(int));
+  t->col1 = zalloc(G, sizeof(int));
+  t->bkey = zalloc(B, sizeof(int));
+  t->bsorted = zalloc(B, sizeof(int));
   if (!t->gsize || !t->goff || !t->gfill || !t->row_group || !t->row_at || !t->u_row ||
       !t->b_row || !t->blk || !t->arena || !t->jm || !t->rhs || !t->inc_start || !t->inc ||
       !t->z || !t->aub || !t->x || !t->s || !t->rb || !t->lb || !t->work || !t->sff ||
-      !t->state || !t->fset)
+      !t->state || !t->fset || !t->col0 || !t->col1 || !t->bkey || !t->bsorted)
     goto fail;
   return t;
 fail:
@@ -239,13 +261,26 @@ static void ltsolve(const double *l, int n, int lda, double *y, int ncol) {
 
 static double *block(SimTree *t, int k, int g) { return t->blk[(size_t)k * t->ng + g]; }
 
-/* y <- L^-1 y (A_UU = L L^T), y: nu x ncol row-major in the unbounded order */
-static void tree_forward(SimTree *t, double *y, int ncol) {
+/* y <- L^-1 y (A_UU = L L^T), y: nu x ncol row-major in the unbounded order; ranged: only
+ * columns col0[g] .. col1[g] - 1 in group g (the others are zero there) */
+static void tree_forward(SimTree *t, double *y, int ncol, int ranged) {
   for (int g = 0; g < t->ng; g++) {
     int m = t->gsize[g];
     if (!m) continue;
+    int c0 = ranged ? t->col0[g] : 0, c1 = ranged ? t->col1[g] : ncol;
+    if (c0 >= c1) continue;
     double *yg = y + (size_t)t->goff[g] * ncol;
-    lsolve(block(t, g, g), m, m, yg, ncol);
+    const double *d = block(t, g, g);
+    for (int i = 0; i < m; i++) {
+      double *yi = yg + (size_t)i * ncol;
+      for (int k = 0; k < i; k++) {
+        double lik = d[i * m + k];
+        const double *yk = yg + (size_t)k * ncol;
+        for (int c = c0; c < c1; c++) yi[c] -= lik * yk[c];
+      }
+      double di = d[i * m + i];
+      for (int c = c0; c < c1; c++) yi[c] /= di;
+    }
     const int *nb = t->nbr + (size_t)g * t->nbr_stride;
     for (int q = 0; q < t->nnb[g]; q++) {
       int k = nb[q], mk = t->gsize[k];
@@ -255,7 +290,7 @@ static void tree_forward(SimTree *t, double *y, int ncol) {
       for (int i = 0; i < mk; i++)
         for (int j = 0; j < m; j++) {
           double l = lkg[i * m + j];
-          for (int c = 0; c < ncol; c++) yk[(size_t)i * ncol + c] -= l * yg[(size_t)j * ncol + c];
+          for (int c = c0; c < c1; c++) yk[(size_t)i * ncol + c] -= l * yg[(size_t)j * ncol + c];
         }
     }
   }
@@ -402,6 +437,38 @@ int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *i
       t->gsize[g]++;
     }
   }
+  /* bounded rows in the order of their deeper body's place in the walk: a column of A_UB, and
+   * of L^-1 A_UB, is zero outside the groups of that body's ancestors and their children's
+   * edges, so each group's nonzero columns are one run (col0, col1) */
+  if (t->nbnd) {
+    int cnt[SIM_TREE_MAX_WALK + 1], start[SIM_TREE_MAX_WALK + 1];
+    if (nb > SIM_TREE_MAX_WALK) return -1;
+    memset(cnt, 0, (size_t)(nb + 1) * sizeof(int));
+    for (int q = 0; q < t->nbnd; q++) {
+      const SimTreeRow *r = &rows[t->b_row[q]];
+      int a = r->body[0], b = r->body[1];
+      int deep = b >= 0 && t->parent[b] == a ? b : a;
+      t->bkey[q] = t->pos[deep];
+      cnt[t->bkey[q] + 1]++;
+    }
+    for (int k = 0; k < nb; k++) cnt[k + 1] += cnt[k];
+    memcpy(start, cnt, (size_t)(nb + 1) * sizeof(int));
+    for (int q = 0; q < t->nbnd; q++) t->bsorted[cnt[t->bkey[q]]++] = t->b_row[q];
+    for (int q = 0; q < t->nbnd; q++) {
+      t->b_row[q] = t->bsorted[q];
+      t->row_at[t->b_row[q]] = q;
+    }
+    /* W(b): the columns of b's subtree (its own rows, and what its children's edges pass on);
+     * E(b): those of its parent's subtree (the parent's own rows, and the fill its earlier
+     * siblings' edges pass on) */
+    for (int b = 0; b < nb; b++) {
+      int gw = 2 * t->pos[b], p = t->parent[b], top = p >= 0 ? p : b;
+      t->col0[gw] = start[t->lo_pos[b]];
+      t->col1[gw] = start[t->pos[b] + 1];
+      t->col0[gw + 1] = start[t->lo_pos[top]];
+      t->col1[gw + 1] = start[t->pos[top] + 1];
+    }
+  }
   for (int q = 0; q < t->nbnd; q++) { /* friction rows follow bounded normal rows */
     int f = rows[t->b_row[q]].findex;
     if (f >= 0 && (f >= nrow || t->row_group[f] >= 0)) return -1;
@@ -526,7 +593,7 @@ int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *i
   }
   /* y = L^-1 b_U; with no bounded rows the unbounded ones are L^-T y */
   for (int u = 0; u < t->nu; u++) t->z[u] = t->rhs[t->u_row[u]];
-  tree_forward(t, t->z, 1);
+  tree_forward(t, t->z, 1, 0);
   int n = t->nbnd;
   t->last_passes = 0;
   if (n) {
@@ -549,7 +616,7 @@ int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *i
       }
     for (int q = 0; q < n; q++) t->s[(size_t)q * n + q] += rows[t->b_row[q]].cfm * rh;
     memcpy(t->x, t->aub, (size_t)t->nu * n * sizeof(double));
-    tree_forward(t, t->x, n);
+    tree_forward(t, t->x, n, 1);
     for (int q = 0; q < n; q++) t->rb[q] = t->rhs[t->b_row[q]];
     for (int u = 0; u < t->nu; u++) {
       const double *yu = t->x + (size_t)u * n;
@@ -573,7 +640,7 @@ int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *i
       for (int p = 0; p < n; p++) v -= au[p] * t->lb[p];
       t->z[u] = v;
     }
-    tree_forward(t, t->z, 1);
+    tree_forward(t, t->z, 1, 0);
   }
   tree_backward(t, t->z, 1);
   for (int i = 0; i < nrow; i++)
