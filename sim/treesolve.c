@@ -32,6 +32,7 @@ struct SimTree {
   double *jm;                 /* per row and slot: M^-1 J^T (6) */
   double *rhs;                /* per row: b */
   int *inc_start, *inc;       /* per body: incident rows (row * 2 + slot) */
+  int *gather;                /* one body's unbounded rows in the unbounded order */
   double *z, *aub, *x, *s, *rb, *lb, *work, *sff; /* the bounded rows' problem */
   int *state, *fset;
   int *lo_pos;                /* per body: the first place of its subtree in the walk */
@@ -61,6 +62,7 @@ void sim_tree_free(SimTree *t) {
   free(t->rhs);
   free(t->inc_start);
   free(t->inc);
+  free(t->gather);
   free(t->z);
   free(t->aub);
   free(t->x);
@@ -167,6 +169,7 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
   t->rhs = zalloc(R, sizeof(double));
   t->inc_start = zalloc((size_t)nbody + 1, sizeof(int));
   t->inc = zalloc(2 * R, sizeof(int));
+  t->gather = zalloc(2 * R, sizeof(int));
   t->z = zalloc(R, sizeof(double));
   t->aub = zalloc(R * B, sizeof(double));
   t->x = zalloc(R * B, sizeof(double));
@@ -182,7 +185,7 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
   t->bkey = zalloc(B, sizeof(int));
   t->bsorted = zalloc(B, sizeof(int));
   if (!t->gsize || !t->goff || !t->gfill || !t->row_group || !t->row_at || !t->u_row ||
-      !t->b_row || !t->blk || !t->arena || !t->jm || !t->rhs || !t->inc_start || !t->inc ||
+      !t->b_row || !t->blk || !t->arena || !t->jm || !t->rhs || !t->inc_start || !t->inc || !t->gather ||
       !t->z || !t->aub || !t->x || !t->s || !t->rb || !t->lb || !t->work || !t->sff ||
       !t->state || !t->fset || !t->col0 || !t->col1 || !t->bkey || !t->bsorted)
     goto fail;
@@ -532,19 +535,29 @@ int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *i
         if (bd >= 0) t->inc[t->inc_start[bd] + fill[bd]++] = 2 * i + s;
       }
   }
-  /* A_UU: per body, every pair of its unbounded rows */
+  /* A_UU: per body, every pair of its unbounded rows, taken in the unbounded order (the
+   * incidence list is in row order, and a body's unbounded rows come group by group) */
   for (int bd = 0; bd < nb; bd++) {
+    int k = 0, *ux = t->gather;
     for (int x = t->inc_start[bd]; x < t->inc_start[bd + 1]; x++) {
-      int i = t->inc[x] >> 1, si = t->inc[x] & 1, gi = t->row_group[i];
-      if (gi < 0) continue;
-      const double *jmi = t->jm + (size_t)i * 12 + 6 * si;
-      int ri = t->row_at[i] - t->goff[gi];
-      for (int y = t->inc_start[bd]; y < t->inc_start[bd + 1]; y++) {
-        int j = t->inc[y] >> 1, sj = t->inc[y] & 1, gj = t->row_group[j];
-        if (gj < 0 || gj > gi) continue;
-        int rj = t->row_at[j] - t->goff[gj];
-        if (gj == gi && rj > ri) continue;
-        block(t, gi, gj)[ri * t->gsize[gj] + rj] += dot6(jmi, rows[j].J[sj]);
+      int i = t->inc[x] >> 1;
+      if (t->row_group[i] < 0) continue;
+      /* insertion by place in the unbounded order */
+      int at = k++, key = t->row_at[i];
+      while (at > 0 && t->row_at[ux[at - 1] >> 1] > key) ux[at] = ux[at - 1], at--;
+      ux[at] = t->inc[x];
+    }
+    for (int x = 0; x < k; x++) {
+      int i = ux[x] >> 1, gi = t->row_group[i], ri = t->row_at[i] - t->goff[gi];
+      const double *jmi = t->jm + (size_t)i * 12 + 6 * (ux[x] & 1);
+      for (int y = 0; y <= x;) {
+        /* the run of rows of one group: one block row */
+        int j0 = ux[y] >> 1, gj = t->row_group[j0], mj = t->gsize[gj];
+        double *dst = block(t, gi, gj) + ri * mj - t->goff[gj];
+        for (; y <= x && t->row_group[ux[y] >> 1] == gj; y++) {
+          int j = ux[y] >> 1;
+          dst[t->row_at[j]] += dot6(jmi, rows[j].J[ux[y] & 1]);
+        }
       }
     }
   }
