@@ -41,7 +41,7 @@ static void soil_contacts(SimRun *run) {
     run->wjoint[w] = sim_soil_contact_step(run->world, run->contact_group,
                                            run->body[rv->wheel[w].body], ax, run->hf,
                                            &run->soils->table, in, &run->wst[w], &run->wout[w],
-                                           run->dt, &run->wfb[w]);
+                                           run->dt, &run->wfb[w], &run->wspec[w]);
   }
   run->soil_wall_s += sim_run_now_s() - t0;
 }

@@ -132,6 +132,7 @@ typedef struct SimRun {
   TerraWheelOut wout[SIM_MAX_WHEELS];
   dJointID wjoint[SIM_MAX_WHEELS];
   dJointFeedback wfb[SIM_MAX_WHEELS];
+  dContact wspec[SIM_MAX_WHEELS]; /* each wheel's soil contact joint as created */
   double soil_wall_s;               /* wall time in the soil contact and deformation [s] */
   double traction_sum;              /* sum over driving steps of the wheels' net traction */
   long traction_n;

@@ -17,7 +17,7 @@
 #define TREE_CONTACTS SIM_TREE_CONTACTS
 
 /* the rows' owners, for the joints' feedback */
-enum { OWN_HINGE, OWN_ROW, OWN_CONTACT };
+enum { OWN_HINGE, OWN_ROW, OWN_CONTACT, OWN_SOIL };
 
 static int inv3(const double *a, int lda, double out[9]) {
   double c00 = a[lda + 1] * a[2 * lda + 2] - a[lda + 2] * a[2 * lda + 1];
@@ -220,14 +220,15 @@ static int hinge_rows(SimRun *run, int ji, int *n, double rh) {
   return 0;
 }
 
-/* a contact joint's rows as ODE's contact joint builds them; -1 for modes left to ODE */
-static int contact_rows(SimRun *run, int ci, int *n, double rh) {
-  const dContact *c = &run->contact_spec[ci];
+/* a contact joint's rows as ODE's contact joint builds them, on model body b, owned by (kind,
+ * who), started from the last solve of the contact with key; -1 for modes left to ODE */
+static int contact_rows(SimRun *run, const dContact *c, int b, int kind, int who, long long key,
+                        int *n, double rh) {
   int mode = c->surface.mode;
   const int ok = dContactApprox1 | dContactSoftERP | dContactSoftCFM | dContactFDir1 |
                  dContactSlip1 | dContactSlip2 | dContactMu2 | dContactMotion1 | dContactMotion2;
   if (mode & ~ok) return -1;
-  int b = run->contact_body[ci], s = run->group[b];
+  int s = run->group[b];
   const dReal *p = dBodyGetPosition(run->body[b]);
   double c1[3] = {c->geom.pos[0] - p[0], c->geom.pos[1] - p[1], c->geom.pos[2] - p[2]};
   double nrm[3] = {c->geom.normal[0], c->geom.normal[1], c->geom.normal[2]};
@@ -237,8 +238,8 @@ static int contact_rows(SimRun *run, int ci, int *n, double rh) {
   double push = rh * erp * depth, maxvel = dWorldGetContactMaxCorrectingVel(run->world);
   int r0 = *n, prev = -1;
   for (int i = 0; i < run->tree_prev_n && prev < 0; i++)
-    if (run->tree_prev_key[i] == run->contact_key[ci]) prev = i;
-  SimTreeRow *r = new_row(run, n, s, -1, OWN_CONTACT, ci, 0);
+    if (run->tree_prev_key[i] == key) prev = i;
+  SimTreeRow *r = new_row(run, n, s, -1, kind, who, 0);
   if (!r) return -1;
   if (prev >= 0) r->hold = run->tree_prev_hold[prev][0], r->guess = run->tree_prev_guess[prev][0];
   for (int q = 0; q < 3; q++) r->J[0][q] = nrm[q];
@@ -259,7 +260,7 @@ static int contact_rows(SimRun *run, int ci, int *n, double rh) {
     double mu = k == 1 ? c->surface.mu : mu2;
     if (!(mu > 0)) continue;
     const dReal *t = k == 1 ? t1 : t2;
-    r = new_row(run, n, s, -1, OWN_CONTACT, ci, k);
+    r = new_row(run, n, s, -1, kind, who, k);
     if (!r) return -1;
     double tv[3] = {t[0], t[1], t[2]};
     for (int q = 0; q < 3; q++) r->J[0][q] = tv[q];
@@ -302,15 +303,20 @@ static void add_fb(dJointFeedback *fb, int slot, const double J[6], double l) {
 int sim_run_tree_step(SimRun *run, double h) {
   const SimRover *rv = run->rv;
   double rh = 1.0 / h;
-  for (int w = 0; w < rv->nwheel; w++)
-    if (run->wjoint[w]) return -1; /* soft soil: ODE's */
   int n = 0;
   for (int i = 0; i < rv->njoint; i++)
     if (run->joint[i] && hinge_rows(run, i, &n, rh)) return -1;
   for (int ci = 0; ci < run->ncontact; ci++) {
-    int rc = run->contact_rows[ci] ? contact_free_rows(run, ci, &n, rh) : contact_rows(run, ci, &n, rh);
+    int rc = run->contact_rows[ci]
+                 ? contact_free_rows(run, ci, &n, rh)
+                 : contact_rows(run, &run->contact_spec[ci], run->contact_body[ci], OWN_CONTACT,
+                                ci, run->contact_key[ci], &n, rh);
     if (rc) return -1;
   }
+  for (int w = 0; w < rv->nwheel; w++) /* soft soil: the wheel's shear and support rows */
+    if (run->wjoint[w] &&
+        contact_rows(run, &run->wspec[w], rv->wheel[w].body, OWN_SOIL, w, -1 - (long long)w, &n, rh))
+      return -1;
   /* per solid: inverse mass and world inverse inertia, v / h + M^-1 f with gravity and ODE's
    * implicit gyroscopic torque (Lacoursiere 2006) */
   dVector3 g;
@@ -380,14 +386,15 @@ int sim_run_tree_step(SimRun *run, double h) {
     if (kind == OWN_HINGE && k == 5) {
       run->tree_hinge_hold[who] = sim_tree_row_hold(run->tree, i);
       run->tree_hinge_guess[who] = run->tree_lambda[i];
-    } else if (kind == OWN_CONTACT) {
+    } else if (kind == OWN_CONTACT || kind == OWN_SOIL) {
+      long long key = kind == OWN_SOIL ? -1 - (long long)who : run->contact_key[who];
       if (k == 0 && np < TREE_CONTACTS) {
-        run->tree_prev_key[np] = run->contact_key[who];
+        run->tree_prev_key[np] = key;
         memset(run->tree_prev_hold[np], 0, sizeof run->tree_prev_hold[np]);
         memset(run->tree_prev_guess[np], 0, sizeof run->tree_prev_guess[np]);
         np++;
       }
-      if (np > 0 && run->tree_prev_key[np - 1] == run->contact_key[who]) {
+      if (np > 0 && run->tree_prev_key[np - 1] == key) {
         run->tree_prev_hold[np - 1][k] = sim_tree_row_hold(run->tree, i);
         run->tree_prev_guess[np - 1][k] = run->tree_lambda[i];
       }
@@ -397,6 +404,8 @@ int sim_run_tree_step(SimRun *run, double h) {
   /* feedback as ODE gives it (force and torque of the rows on each body), and the forces */
   for (int i = 0; i < rv->njoint; i++)
     if (run->joint[i]) memset(&run->joint_fb[i], 0, sizeof run->joint_fb[i]);
+  for (int w = 0; w < rv->nwheel; w++)
+    if (run->wjoint[w]) memset(&run->wfb[w], 0, sizeof run->wfb[w]);
   for (int ci = 0; ci < run->ncontact; ci++) {
     memset(&run->contact_fb[ci], 0, sizeof run->contact_fb[ci]);
     memset(run->contact_row_fb[ci], 0, sizeof run->contact_row_fb[ci]);
@@ -412,6 +421,7 @@ int sim_run_tree_step(SimRun *run, double h) {
       for (int q = 0; q < 6; q++) F[r->body[s]][q] += r->J[s][q] * l;
       if (kind == OWN_HINGE) add_fb(&run->joint_fb[who], s, r->J[s], l);
       else if (kind == OWN_CONTACT) add_fb(&run->contact_fb[who], s, r->J[s], l);
+      else if (kind == OWN_SOIL) add_fb(&run->wfb[who], s, r->J[s], l);
       else add_fb(&run->contact_row_fb[who][run->tree_owner[i][2]], s, r->J[s], l);
     }
   }
@@ -419,6 +429,8 @@ int sim_run_tree_step(SimRun *run, double h) {
     dBodyAddForce(run->solid[s], F[s][0], F[s][1], F[s][2]);
     dBodyAddTorque(run->solid[s], F[s][3], F[s][4], F[s][5]);
   }
+  for (int w = 0; w < rv->nwheel; w++)
+    if (run->wjoint[w]) dJointDisable(run->wjoint[w]);
   dWorldStep(run->world, h); /* every joint disabled: ODE integrates the solids */
   return 0;
 }

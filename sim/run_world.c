@@ -355,6 +355,8 @@ static void solve(SimRun *run, double h, SolidState st) {
     /* declined (nothing changed): ODE's solve, with the joints enabled for it */
     run->tree_declined++;
     sim_run_tree_hinges(run, 1);
+    for (int w = 0; w < run->rv->nwheel; w++)
+      if (run->wjoint[w]) dJointEnable(run->wjoint[w]);
     sim_run_contact_ode_joints(run);
   }
   dMessageFunction *old = dGetMessageHandler();

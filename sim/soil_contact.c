@@ -29,7 +29,7 @@ void sim_soil_contact_wheel_state(dBodyID body, const double axle[3], TerraWheel
 
 dJointID sim_soil_contact_apply(dWorldID world, dJointGroupID group, dBodyID body,
                                 const TerraWheelOut *out, double step_s, double gravity,
-                                dJointFeedback *fb) {
+                                dJointFeedback *fb, dContact *spec) {
   if (!out->soil_slices) return 0;
   dBodyAddForce(body, out->f_centre[0], out->f_centre[1], out->f_centre[2]);
   double lp = lateral_preload(out);
@@ -71,6 +71,7 @@ dJointID sim_soil_contact_apply(dWorldID world, dJointGroupID group, dBodyID bod
     c.geom.normal[q] = out->n[q];
     c.fdir1[q] = out->d[q];
   }
+  if (spec) *spec = c;
   dJointID j = dJointCreateContact(world, group, &c);
   dJointAttach(j, body, 0);
   dJointSetFeedback(j, fb);
@@ -89,10 +90,10 @@ dJointID sim_soil_contact_step(dWorldID world, dJointGroupID group, dBodyID body
                                const double axle[3], const TerraHeightfield *hf,
                                const TerraSoilTable *table, TerraWheelIn *in,
                                TerraWheelState *st, TerraWheelOut *out, double step_s,
-                               dJointFeedback *fb) {
+                               dJointFeedback *fb, dContact *spec) {
   sim_soil_contact_wheel_state(body, axle, in);
   terra_wheel_soil(hf, table, in, st, out);
-  return sim_soil_contact_apply(world, group, body, out, step_s, in->gravity_m_s2, fb);
+  return sim_soil_contact_apply(world, group, body, out, step_s, in->gravity_m_s2, fb, spec);
 }
 
 dWorldID sim_ode_world_create(int quickstep_iterations) {

@@ -12,10 +12,11 @@
 void sim_soil_contact_wheel_state(dBodyID body, const double axle[3], TerraWheelIn *in);
 
 /* applies out to the body: the centre force now, the shear as a contact joint in group
- * (feedback into fb). returns the joint, or 0 when the wheel has no soil contact. */
+ * (feedback into fb; its contact into spec unless NULL). returns the joint, or 0 when the
+ * wheel has no soil contact. */
 dJointID sim_soil_contact_apply(dWorldID world, dJointGroupID group, dBodyID body,
                                 const TerraWheelOut *out, double step_s, double gravity,
-                                dJointFeedback *fb);
+                                dJointFeedback *fb, dContact *spec);
 
 /* one wheel's soil contact for the coming step, as the rover run and the wheel test bed take
  * it: the wheel's state from its body and world axle, terra's slice forces on the grid, and
@@ -24,7 +25,7 @@ dJointID sim_soil_contact_step(dWorldID world, dJointGroupID group, dBodyID body
                                const double axle[3], const TerraHeightfield *hf,
                                const TerraSoilTable *table, TerraWheelIn *in,
                                TerraWheelState *st, TerraWheelOut *out, double step_s,
-                               dJointFeedback *fb);
+                               dJointFeedback *fb, dContact *spec);
 
 /* an ODE world as every simulation here sets it up: ODE initialised for this thread, its
  * random state reset (QuickStep reorders its rows with it), the joint error reduction 0.2, a

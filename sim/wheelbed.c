@@ -196,7 +196,7 @@ int sim_wheelbed_run(const SimWheelBedSpec *sp, const SimSoilSet *soils, double 
   for (long i = 0; i < steps; i++) {
     dJointGroupEmpty(group);
     dJointID sj = sim_soil_contact_step(world, group, wheel, axle, hf, &soils->table, &in, &st,
-                                        &wo, sp->dt_s, &sfb);
+                                        &wo, sp->dt_s, &sfb, NULL);
     dWorldQuickStep(world, sp->dt_s);
     terra_wheel_deform(hf, &soils->table, &in, &st, &wo);
     const dReal *p = dBodyGetPosition(wheel);
