@@ -259,15 +259,73 @@ typedef struct StoneHit {
   int body;
 } StoneHit;
 
-/* dSpaceCollide2 callback: a rover geom near a stone */
+/* a wheel (cylinder: centre c, unit axle x, radius r, half width hw) and a stone: how far the
+ * wheel has to move along unit n to clear it, the stone's reach along n past the wheel's
+ * nearest point (<= 0: n separates them); the two extreme points into ps (stone), pw (wheel) */
+static double clearance(const TerraStone *st, const double c[3], const double x[3], double r,
+                        double hw, const double n[3], double ps[3], double pw[3]) {
+  double best = -INFINITY;
+  for (int i = 0; i < st->nv; i++) {
+    double q[3] = {st->pos[0] + st->v[i][0], st->pos[1] + st->v[i][1], st->pos[2] + st->v[i][2]};
+    double d = vec3_dot(q, n);
+    if (d > best) best = d, memcpy(ps, q, sizeof q);
+  }
+  /* the wheel's support along -n: the rim edge on the -n side, the rim point furthest along -n */
+  double ux = -vec3_dot(n, x), rad[3];
+  for (int k = 0; k < 3; k++) rad[k] = -n[k] - ux * x[k];
+  double l = sqrt(vec3_dot(rad, rad));
+  for (int k = 0; k < 3; k++)
+    pw[k] = c[k] + (ux >= 0 ? hw : -hw) * x[k] + (l > 1e-12 ? r * rad[k] / l : 0.0);
+  return best - vec3_dot(pw, n);
+}
+
+/* dSpaceCollide2 callback: a rover geom near a stone.
+ *   ODE's cylinder-convex collider (libccd's MPR) measures the depth along the portal it
+ * finds from the two centres, not the least one: for a stone beside a wheel, below and out
+ * from its centre, it reported 0.3 to 37 mm with the normal swinging between lateral and
+ * diagonal, where no rim point was inside the stone and the stone's nearest vertex 0.6 mm
+ * clear of the wheel (9 of 1,900 designs of a paper-scale exomars_robust search ended
+ * unstable "deep in a stone" that way). A wheel's contact is therefore checked along the
+ * axle both ways: the wheel and the stone are convex, so an axis along which they do not
+ * overlap separates them (no contact); where they overlap less along the axle than the
+ * collider's depth, the stone presses on the wheel's flat side and the contact is the axial
+ * one, with that overlap as its depth. */
 static void stone_near(void *data, dGeomID a, dGeomID b) {
   StoneHit *sh = data;
+  SimRun *run = sh->run;
   dContactGeom cg[8];
   int n = dCollide(a, b, 8, cg, sizeof cg[0]);
+  int stone = (int)(intptr_t)dGeomGetData(b) - 1;
+  int wheel = run->is_wheel[sh->body] && dGeomGetClass(a) == dCylinderClass;
+  double c[3], x[3], r = 0, hw = 0;
+  if (wheel && n > 0) {
+    dReal rr, len;
+    dGeomCylinderGetParams(a, &rr, &len);
+    const dReal *gp = dGeomGetPosition(a), *R = dGeomGetRotation(a);
+    r = rr;
+    hw = 0.5 * len;
+    for (int k = 0; k < 3; k++) c[k] = gp[k], x[k] = R[4 * k + 2]; /* the cylinder's local z */
+  }
   for (int k = 0; k < n; k++) {
     /* dCollide(a, b): the normal pushes a (the rover geom) out of b */
-    int stone = (int)(intptr_t)dGeomGetData(b) - 1;
-    add_contact(sh->run, sh->body, &cg[k], sh->run->sc->stone_mu, 1, 2 + 8 * stone + k);
+    if (wheel) {
+      const TerraStone *st = &run->stones[stone];
+      double ps[3], pw[3], qs[3], qw[3], best = INFINITY, ax[3] = {0, 0, 0};
+      for (int sgn = -1; sgn <= 1; sgn += 2) {
+        double u[3] = {sgn * x[0], sgn * x[1], sgn * x[2]};
+        double t = clearance(st, c, x, r, hw, u, qs, qw);
+        if (t < best) best = t, memcpy(ax, u, sizeof u), memcpy(ps, qs, sizeof qs), memcpy(pw, qw, sizeof qw);
+      }
+      if (!(best > 0)) continue; /* separated along the axle */
+      if (best < cg[k].depth) {
+        for (int q = 0; q < 3; q++) {
+          cg[k].normal[q] = ax[q];
+          cg[k].pos[q] = 0.5 * (ps[q] + pw[q]);
+        }
+        cg[k].depth = best;
+      }
+    }
+    add_contact(run, sh->body, &cg[k], run->sc->stone_mu, 1, 2 + 8 * stone + k);
   }
 }
 

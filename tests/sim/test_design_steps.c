@@ -1,0 +1,103 @@
+/* test_design_steps.c - the default step converges over a search's design space, not only on
+ * the default design: random designs of exomars_robust (its variables and bounds, read from
+ * assets/problems/exomars_robust.json) on plane_stones, at the scenario's step and at half of
+ * it, end with the same outcome and an average power within 2 %.
+ *   Measured over 30 designs (tests of this kind at 5 and 2.5 ms): the tree solve with the
+ * wheel-stone contact checked along the axle, power 0.1 % apart in the median, 0.3 % at the
+ * 90th percentile, 0.4 % at worst, no outcome apart; with ODE's dense solve, whose friction
+ * bound is mu times the push it has when it reaches the friction row, 1.2 %, 4.5 % and 13 %;
+ * without the axle check one design of 30 ended "unstable" at half the step, deep in a stone
+ * it was not touching. */
+#include <cjson/cJSON.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ensure.h"
+#include "scenario.h"
+#include "testutil.h"
+
+#define DESIGNS 10
+#define MAX_VARS 16
+
+static char *slurp(const char *path) {
+  FILE *f = fopen(path, "rb");
+  if (!f) return NULL;
+  fseek(f, 0, SEEK_END);
+  long n = ftell(f);
+  fseek(f, 0, SEEK_SET);
+  char *s = malloc((size_t)n + 1);
+  if (s && fread(s, 1, (size_t)n, f) != (size_t)n) n = 0;
+  if (s) s[n] = '\0';
+  fclose(f);
+  return s;
+}
+
+static double run(const SimOverride *ovr, int novr, double dt_scale, SimOutcome *out) {
+  SimRover *rv = tu_rover("exomars", ovr, novr);
+  SimScenario *sc = tu_scenario("plane_stones", NULL, 0);
+  sc->dt_s *= dt_scale;
+  SimSoilSet *soils = tu_soils(sc, 0);
+  SimRunOptions o = {.soils = soils};
+  SimRun *r = tu_run(rv, sc, &o);
+  sim_run_to_end(r);
+  const SimMetrics *m = sim_run_metrics(r);
+  *out = m->outcome;
+  double p = m->avg_power_W;
+  sim_run_free(r);
+  if (soils) sim_soil_set_free(soils);
+  sim_scenario_free(sc);
+  sim_rover_free(rv);
+  return p;
+}
+
+int main(void) {
+  char path[1024];
+  snprintf(path, sizeof path, "%s/problems/exomars_robust.json", ROVERLAB_ASSETS_BUILD);
+  char *text = slurp(path);
+  ENSURE(text != NULL);
+  cJSON *p = cJSON_Parse(text);
+  const cJSON *vars = cJSON_GetObjectItemCaseSensitive(p, "variables");
+  int nv = cJSON_GetArraySize(vars);
+  ENSURE(nv > 0 && nv <= MAX_VARS);
+  char names[MAX_VARS][64];
+  double lo[MAX_VARS], hi[MAX_VARS];
+  for (int v = 0; v < nv; v++) {
+    const cJSON *e = cJSON_GetArrayItem(vars, v);
+    snprintf(names[v], sizeof names[v], "%s", cJSON_GetObjectItemCaseSensitive(e, "name")->valuestring);
+    lo[v] = cJSON_GetObjectItemCaseSensitive(e, "min")->valuedouble;
+    hi[v] = cJSON_GetObjectItemCaseSensitive(e, "max")->valuedouble;
+  }
+  unsigned long long s = 0x9E3779B97F4A7C15ULL;
+  double worst = 0, sum = 0;
+  int completed = 0;
+  for (int d = 0; d < DESIGNS; d++) {
+    SimOverride ovr[MAX_VARS];
+    for (int v = 0; v < nv; v++) {
+      s ^= s << 13;
+      s ^= s >> 7;
+      s ^= s << 17;
+      double u = (double)(s >> 11) / 9007199254740992.0;
+      snprintf(ovr[v].name, sizeof ovr[v].name, "%s", names[v]);
+      ovr[v].value = lo[v] + u * (hi[v] - lo[v]);
+    }
+    SimOutcome o1, o2;
+    double p1 = run(ovr, nv, 1.0, &o1), p2 = run(ovr, nv, 0.5, &o2);
+    double rel = fabs(p1 - p2) / p2;
+    printf("design %d: %s %.4f W at the step, %s %.4f W at half of it (%.2f %%)\n", d,
+           sim_outcome_name(o1), p1, sim_outcome_name(o2), p2, 100 * rel);
+    ENSURE(o1 == o2);
+    if (o1 != SIM_COMPLETED || o2 != SIM_COMPLETED) continue;
+    completed++;
+    sum += rel;
+    if (rel > worst) worst = rel;
+    ENSURE(rel < 0.02);
+  }
+  printf("%d of %d designs completed at both steps; power apart by %.2f %% on average, %.2f %% "
+         "at worst\n", completed, DESIGNS, 100 * sum / (completed ? completed : 1), 100 * worst);
+  ENSURE(completed >= DESIGNS - 1); /* the space is mostly feasible: 1,890 of 1,900 completed */
+  cJSON_Delete(p);
+  free(text);
+  return ENSURE_DONE();
+}
