@@ -456,18 +456,3 @@ add_test(NAME cli_sim_bad_solver_flag COMMAND ${ROVERLAB_CLI_EXPECT} 2
 add_test(NAME cli_stuck_at_wall COMMAND ${ROVERLAB_CLI_EXPECT} 0
   "rocker_bogie on plane_step: stuck (made" "wheel fl is against a wall (contact normal 90 deg from vertical)"
   -- sim plane_step --rover rocker_bogie --set mu=0.6 ${ROVERLAB_CLI_ASSETS} --out ${ROVERLAB_CLI_OUT}/stuck_at_wall)
-# two designs of an exomars_robust search that ODE's cylinder-convex collider ended unstable
-# on plane_stones (wheel_rl 35.7 mm, wheel_ml 36.4 mm "deep" in a stone beside it, under a
-# millimetre from it) complete with the contact checked along the axle (run_contacts.c)
-add_test(NAME cli_stone_beside_wheel COMMAND ${ROVERLAB_CLI_EXPECT} 0
-  "exomars on plane_stones: completed"
-  -- sim plane_stones --set wheel_radius=0.133465611337 --set wheel_width=0.0851053677589
-  --set track=1.56259275761 --set side_bogie_length=0.624780730199 --set rear_bogie_x=-0.536739682719
-  --set pivot_height=0.396972310043 --set com_height=0.475928246647 ${ROVERLAB_CLI_ASSETS}
-  --out ${ROVERLAB_CLI_OUT}/stone_beside_wheel)
-add_test(NAME cli_stone_beside_wheel_2 COMMAND ${ROVERLAB_CLI_EXPECT} 0
-  "exomars on plane_stones: completed"
-  -- sim plane_stones --set wheel_radius=0.130428660417 --set wheel_width=0.109055031068
-  --set track=1.52912462045 --set side_bogie_length=0.611479717535 --set rear_bogie_x=-0.575991479078
-  --set pivot_height=0.582630310258 --set com_height=0.600429865656 ${ROVERLAB_CLI_ASSETS}
-  --out ${ROVERLAB_CLI_OUT}/stone_beside_wheel_2)

@@ -7,7 +7,11 @@
  * 90th percentile, 0.4 % at worst, no outcome apart; with ODE's dense solve, whose friction
  * bound is mu times the push it has when it reaches the friction row, 1.2 %, 4.5 % and 13 %;
  * without the axle check one design of 30 ended "unstable" at half the step, deep in a stone
- * it was not touching. */
+ * it was not touching.
+ *   And two designs of an exomars_robust search that ODE's cylinder-convex collider ended
+ * unstable on plane_stones (wheel_rl 35.7 mm, wheel_ml 36.4 mm "deep" in a stone beside the
+ * wheel and under a millimetre from it) complete, with the wheel-stone contact checked along
+ * the axle (run_contacts.c). */
 #include <cjson/cJSON.h>
 #include <math.h>
 #include <stdio.h>
@@ -93,6 +97,25 @@ int main(void) {
     sum += rel;
     if (rel > worst) worst = rel;
     ENSURE(rel < 0.02);
+  }
+  static const double beside[2][7] = {
+      {0.133465611337, 0.0851053677589, 1.56259275761, 0.624780730199, -0.536739682719,
+       0.396972310043, 0.475928246647},
+      {0.130428660417, 0.109055031068, 1.52912462045, 0.611479717535, -0.575991479078,
+       0.582630310258, 0.600429865656}};
+  static const char *const beside_names[7] = {"wheel_radius", "wheel_width", "track",
+                                              "side_bogie_length", "rear_bogie_x",
+                                              "pivot_height", "com_height"};
+  for (int d = 0; d < 2; d++) {
+    SimOverride ovr[7];
+    for (int v = 0; v < 7; v++) {
+      snprintf(ovr[v].name, sizeof ovr[v].name, "%s", beside_names[v]);
+      ovr[v].value = beside[d][v];
+    }
+    SimOutcome o;
+    double pw = run(ovr, 7, 1.0, &o);
+    printf("design beside a stone %d: %s, %.3f W\n", d + 1, sim_outcome_name(o), pw);
+    ENSURE(o == SIM_COMPLETED);
   }
   printf("%d of %d designs completed at both steps; power apart by %.2f %% on average, %.2f %% "
          "at worst\n", completed, DESIGNS, 100 * sum / (completed ? completed : 1), 100 * worst);
