@@ -404,7 +404,7 @@ typedef struct SimMetrics {
   long contact_transitions[5][5];
   int nstones;
   double soil_wall_s;        /* wall time in the soil contact and deformation */
-  double ode_wall_s;         /* wall time in ODE's step */
+  double ode_wall_s;         /* wall time in the step's solve (tree or ODE's) and ODE's integration */
   int ndrawbar;              /* drawbar pull stages: load, mean slip, traction, speed */
   double drawbar_load_N[SIM_MAX_DRAWBAR], drawbar_slip[SIM_MAX_DRAWBAR];
   double drawbar_traction_N[SIM_MAX_DRAWBAR], drawbar_speed_m_s[SIM_MAX_DRAWBAR];
