@@ -98,9 +98,9 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
   t->pos = zalloc((size_t)nbody, sizeof(int));
   t->nnb = zalloc((size_t)t->ng, sizeof(int));
   t->nbr = zalloc((size_t)t->ng * (size_t)t->nbr_stride, sizeof(int));
-  int *order = zalloc((size_t)nbody, sizeof(int)), *stack = zalloc((size_t)nbody, sizeof(int));
+  int *order = zalloc((size_t)nbody, sizeof(int));
   int *done = zalloc((size_t)nbody, sizeof(int));
-  if (!t->parent || !t->pos || !t->nnb || !t->nbr || !order || !stack || !done) goto fail;
+  if (!t->parent || !t->pos || !t->nnb || !t->nbr || !order || !done) goto fail;
   for (int b = 0; b < nbody; b++) {
     t->parent[b] = parent[b];
     if (parent[b] < -1 || parent[b] >= nbody || parent[b] == b) goto fail;
@@ -151,9 +151,8 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
     ne[t->nnb[ge]++] = 2 * t->pos[p] + 1;
   }
   free(order);
-  free(stack);
   free(done);
-  order = stack = done = NULL;
+  order = done = NULL;
   size_t R = (size_t)max_rows, G = (size_t)t->ng, B = TREE_MAX_BOUNDED;
   t->gsize = zalloc(G, sizeof(int));
   t->goff = zalloc(G + 1, sizeof(int));
@@ -192,7 +191,6 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
   return t;
 fail:
   free(order);
-  free(stack);
   free(done);
   sim_tree_free(t);
   return NULL;
