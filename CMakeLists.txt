@@ -22,6 +22,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+# dense linear algebra: LAPACK from OpenBLAS (Debian: libopenblas-dev and liblapacke-dev), for
+# the wheels' effective mass in sim/ and the sensitivity's least squares in optim/
+pkg_check_modules(LAPACK REQUIRED IMPORTED_TARGET openblas lapacke)
 find_library(MATHEVAL_LIB matheval REQUIRED)
 find_library(QHULL_R_LIB qhull_r REQUIRED)
 find_path(MATHEVAL_INCLUDE matheval.h REQUIRED)
@@ -55,7 +58,7 @@ add_subdirectory(render)
 add_library(roverlab_shared SHARED $<TARGET_OBJECTS:roverlab_terra> $<TARGET_OBJECTS:roverlab_sim>)
 set_target_properties(roverlab_shared PROPERTIES OUTPUT_NAME roverlab
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-target_link_libraries(roverlab_shared PRIVATE PkgConfig::ODE PkgConfig::CJSON PkgConfig::PNG ${MATHEVAL_LIB} ${QHULL_R_LIB} ${M_LIB} ${CMAKE_DL_LIBS})
+target_link_libraries(roverlab_shared PRIVATE PkgConfig::LAPACK PkgConfig::ODE PkgConfig::CJSON PkgConfig::PNG ${MATHEVAL_LIB} ${QHULL_R_LIB} ${M_LIB} ${CMAKE_DL_LIBS})
 
 add_subdirectory(cli)
 if(ROVERLAB_TESTS)

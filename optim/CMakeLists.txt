@@ -5,9 +5,7 @@ add_library(roverlab_optim STATIC
 target_include_directories(roverlab_optim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(roverlab_optim PUBLIC roverlab_static ${M_LIB} PRIVATE roverlab_sim_internal)
 target_compile_options(roverlab_optim PRIVATE ${ROVERLAB_WARNINGS})
-# least squares for the sensitivity (sensitivity.c): LAPACK's dgels from OpenBLAS (Debian:
-# libopenblas-dev and liblapacke-dev)
-pkg_check_modules(LAPACK REQUIRED IMPORTED_TARGET openblas lapacke)
+# least squares for the sensitivity (sensitivity.c): LAPACK's dgels (top CMakeLists.txt)
 target_link_libraries(roverlab_optim PRIVATE PkgConfig::LAPACK)
 
 # MPI master/worker when Open MPI is there (Debian: libopenmpi-dev, openmpi-bin)

@@ -213,19 +213,34 @@ double sim_joint_inertia(const SimRover *rv, int j) {
 double sim_rover_dt_max(const SimRover *rv, char *why, size_t why_size) {
   double best = INFINITY;
   char what[200] = "no contact or explicit loop";
-  /* the rigid contact: the spring SIM_CONTACT_STIFFNESS on the lightest wheel. ODE's contact
-   * rows are implicit, but a wheel's contact oscillation must be resolved: 0.6 of the explicit
-   * limit 2 sqrt(m / k), 5.2 steps per period (at 0.7, 6.4 ms, rocker_bogie over a 0.1 m step
-   * read 9.32 W against 6.66 W at 2.5 ms). At the explicit limit itself (the bound of a
-   * stiffer contact before) climbs over rigid steps did not converge: the wheel bounced and
-   * the loads, slips and power read from it followed the step (tests/sim/test_dt_sweep.c) */
-  for (int w = 0; w < rv->nwheel; w++) {
-    double m = rv->body[rv->wheel[w].body].mass_kg;
-    double h = DT_CONTACT_SHARE * 2 * sqrt(m / SIM_CONTACT_STIFFNESS);
-    if (m > 0 && h < best) {
-      best = h;
-      snprintf(what, sizeof what, "wheel %s: %.3g kg on the contact stiffness %.3g N/m, 1.2 sqrt(m/k)",
-               rv->wheel[w].name, m, SIM_CONTACT_STIFFNESS);
+  /* the rigid contact: the spring SIM_CONTACT_STIFFNESS on the wheels. ODE's contact rows are
+   * implicit, but a wheel's contact oscillation must be resolved: 0.6 of the explicit limit
+   * 2 sqrt(m / k), 5.2 steps per period, m the least effective mass a wheel contact meets in
+   * the rover's joints (wheel_modes.c: a wheel moves its carrier with it). At the explicit limit
+   * itself (the bound of a stiffer contact before) climbs over rigid steps did not converge:
+   * the wheel bounced and the loads, slips and power read from it followed the step. With the
+   * wheel's own mass for m (1.96 kg on exomars: 5.3 ms, against 9.53 kg effective: 11.7 ms)
+   * the bound held light-wheeled designs to half the scenario's step that the sweep shows
+   * them converged at (tests/sim/test_dt_sweep.c: each rover agrees with the half step at its
+   * bound, at 10 ms and at 20 ms). A rover whose bodies LAPACK cannot take keeps its lightest
+   * wheel's own mass */
+  int mw = -1;
+  double lam = sim_rover_wheel_mode(rv, &mw);
+  if (lam > 0 && mw >= 0) {
+    double m = 1.0 / lam, h = DT_CONTACT_SHARE * 2 * sqrt(m / SIM_CONTACT_STIFFNESS);
+    best = h;
+    snprintf(what, sizeof what,
+             "wheel %s: effective mass %.3g kg in the rover's joints on the contact stiffness %.3g N/m, 1.2 sqrt(m/k)",
+             rv->wheel[mw].name, m, SIM_CONTACT_STIFFNESS);
+  } else {
+    for (int w = 0; w < rv->nwheel; w++) {
+      double m = rv->body[rv->wheel[w].body].mass_kg;
+      double h = DT_CONTACT_SHARE * 2 * sqrt(m / SIM_CONTACT_STIFFNESS);
+      if (m > 0 && h < best) {
+        best = h;
+        snprintf(what, sizeof what, "wheel %s: %.3g kg on the contact stiffness %.3g N/m, 1.2 sqrt(m/k)",
+                 rv->wheel[w].name, m, SIM_CONTACT_STIFFNESS);
+      }
     }
   }
   for (int j = 0; j < rv->njoint; j++) {

@@ -45,7 +45,7 @@ SimRun *sim_run_create(const SimRover *rv, const SimScenario *sc, const SimRunOp
   run->sc = sc;
   if (opt) run->opt = *opt;
   /* the step: the scenario's, divided down to the rover's bound when a design needs it
-   * (lighter wheels), unless the caller asked for exactly that step */
+   * (a lighter effective wheel mass), unless the caller asked for exactly that step */
   run->dt = sc->dt_s;
   if (!run->opt.unchecked_step) {
     char why[256];

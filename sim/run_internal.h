@@ -268,4 +268,9 @@ int sim_run_drawbar_stage(const SimRun *run);
 /* run.c: the monotonic clock of the run's wall-time figures [s] */
 double sim_run_now_s(void);
 
+/* the largest eigenvalue of the wheels' centres' inverse effective mass in the rover's joints
+ * [1/kg], and in *wheel the wheel that moves most in its mode (wheel_modes.c); NaN when a
+ * body has no mass or LAPACK fails, 0 with no wheels */
+double sim_rover_wheel_mode(const SimRover *rv, int *wheel);
+
 #endif

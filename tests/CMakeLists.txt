@@ -81,6 +81,8 @@ add_test(NAME sim_contact_rows COMMAND test_contact_rows)
 roverlab_test(test_tree_solve sim/test_tree_solve.c)
 roverlab_test(test_treesolve sim/test_treesolve.c)
 add_test(NAME sim_treesolve COMMAND test_treesolve)
+roverlab_test(test_wheel_modes sim/test_wheel_modes.c)
+add_test(NAME sim_wheel_modes COMMAND test_wheel_modes)
 roverlab_test(test_design_steps sim/test_design_steps.c)
 add_dependencies(test_design_steps rigid)
 add_test(NAME sim_design_steps COMMAND test_design_steps)
@@ -127,7 +129,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/report/report.cmake)
 foreach(t test_interleave test_noalloc test_power test_rock test_scenarios
           test_soft_soil test_soil_load test_soil_soak test_statics test_step test_template
           test_tipover test_wheel_model test_convergence test_dt_sweep test_motor
-          test_contact_rows test_tree_solve test_treesolve test_design_steps)
+          test_contact_rows test_tree_solve test_treesolve test_design_steps test_wheel_modes)
   if(TARGET ${t})
     target_link_libraries(${t} PRIVATE roverlab_sim_internal)
   endif()

@@ -441,8 +441,8 @@ add_test(NAME cli_sim_duration_bound COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "--duration 1e9" "expected at most 7200 s"
   -- sim flat_hard --duration 1e9 --out ${CMAKE_BINARY_DIR}/cli_out/dur)
 add_test(NAME cli_sim_dt_bound COMMAND ${ROVERLAB_CLI_EXPECT} 2
-  "time step 0.01 s" "expected at most 0.005319 s" "1e+05 N/m, 1.2 sqrt(m/k)"
-  -- sim flat_hard --dt 0.01 --out ${CMAKE_BINARY_DIR}/cli_out/dt)
+  "time step 0.02 s" "expected at most 0.01172 s" "effective mass 9.53 kg in the rover's joints" "1e+05 N/m, 1.2 sqrt(m/k)"
+  -- sim flat_hard --dt 0.02 --out ${CMAKE_BINARY_DIR}/cli_out/dt)
 # the solver: a scenario's unknown one named at its JSON path, the flag's named with the flag
 add_test(NAME cli_scenario_bad_solver COMMAND ${ROVERLAB_CLI_EXPECT} 2
   "scenario_bad_solver.json: $.solver:" "\"exact\"" "expected direct or iterative"
