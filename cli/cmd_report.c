@@ -41,7 +41,7 @@ void usage_report(FILE *f) {
 typedef struct ReportCase {
   char name[OPTIM_NAME_MAX], scenario[512], soil[512], model[128];
   int variant;
-  double duration, speed;
+  double duration, speed, dt;
   SimOverride sets[MAX_SETS];
   int nset;
   /* the page's view of it */
@@ -101,6 +101,7 @@ static int case_from_json(const cJSON *o, const char *file, int i, ReportCase *c
   if (cJSON_IsString(v)) snprintf(c->name, sizeof c->name, "%s", v->valuestring);
   if (cJSON_IsNumber(v = cJSON_GetObjectItemCaseSensitive(o, "variant"))) c->variant = (int)v->valuedouble;
   if (cJSON_IsNumber(v = cJSON_GetObjectItemCaseSensitive(o, "duration_s"))) c->duration = v->valuedouble;
+  if (cJSON_IsNumber(v = cJSON_GetObjectItemCaseSensitive(o, "dt_s"))) c->dt = v->valuedouble;
   if (cJSON_IsNumber(v = cJSON_GetObjectItemCaseSensitive(o, "speed")) && v->valuedouble > 0) c->speed = v->valuedouble;
   if (cJSON_IsString(v = cJSON_GetObjectItemCaseSensitive(o, "soil")))
     snprintf(c->soil, sizeof c->soil, "%s", v->valuestring);
@@ -344,7 +345,7 @@ static int animate(Report *R, const PlotReport *pr, int w, int h, int fps, int v
     CliRenderJob job = {
         .a = {.cmd = "report", .scenario = c->scenario, .rover = R->rover, .rover_flag = "$.rover",
               .soil = c->soil[0] ? c->soil : NULL, .model = c->model[0] ? c->model : NULL,
-              .assets = R->assets, .variant = c->variant, .duration = c->duration, .speed = c->speed,
+              .assets = R->assets, .variant = c->variant, .duration = c->duration, .speed = c->speed, .dt = c->dt,
               .sets = sets, .nset = ns},
         .compare = R->rover, .csets = c->sets, .ncset = c->nset,
         .label = {"best compromise", "baseline"}, .out = out, .def = render_def_default(), .fps = fps,

@@ -103,6 +103,7 @@ typedef struct OptimCase {
   char scenario[512]; /* a name in assets/scenarios or a path */
   int variant;        /* 0: the scenario as written */
   double duration_s;  /* 0: the scenario's */
+  double dt_s;        /* time step [s]; 0: the scenario's */
   double speed_m_s;   /* 0: the scenario's */
   double goal_m;      /* distance that completes a run; 0: the scenario's */
   cJSON *json;        /* the whole case object as written (owned), for the case evaluator */

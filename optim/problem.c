@@ -21,7 +21,7 @@ static const char *const k_obj_keys[] = {"metric", "name", "sense", "aggregate",
                                          "bad", "description", NULL};
 static const char *const k_con_keys[] = {"metric", "name", "op", "value", "aggregate", "outcome",
                                          "description", NULL};
-static const char *const k_case_keys[] = {"name", "scenario", "variant", "duration_s", "speed",
+static const char *const k_case_keys[] = {"name", "scenario", "variant", "duration_s", "dt_s", "speed",
                                           "goal_m", "soil", "model", "set", NULL};
 static const char *const k_alg_keys[] = {"method", "population", "evaluations", "seed",
                                          "crossover_prob", "eta_c", "mutation_prob", "eta_m",
@@ -375,6 +375,7 @@ static int parse_cases(SimJsonCtx *c, const cJSON *arr, OptimProblem *p) {
         sim_json_string(c, it, "scenario", path, 1, NULL, k->scenario, sizeof k->scenario) ||
         read_int(c, it, "variant", path, 0, 0, 1, 1e6, &variant) ||
         sim_json_value(c, NULL, it, "duration_s", path, 0, 0, SIM_POSITIVE, "s", &k->duration_s) ||
+        sim_json_value(c, NULL, it, "dt_s", path, 0, 0, SIM_POSITIVE, "s", &k->dt_s) ||
         sim_json_value(c, NULL, it, "speed", path, 0, 0, SIM_POSITIVE, "m/s", &k->speed_m_s) ||
         sim_json_value(c, NULL, it, "goal_m", path, 0, 0, SIM_POSITIVE, "m", &k->goal_m))
       return -1;

@@ -66,7 +66,7 @@ typedef struct EvalCase {
   char scenario[1024], soil[1024], model[64];
   int has_soil, has_model;
   int variant;
-  double duration_s, speed_m_s, goal_m;
+  double duration_s, dt_s, speed_m_s, goal_m;
   SimOverride ovr[SIM_CASE_MAX_OVERRIDES];
   int novr;
   char labels[6][1700]; /* rover, soil, duration, speed, dt, set: where values came from */
@@ -114,7 +114,7 @@ static SimCaseDef case_def(const RoverEval *r, const EvalCase *c, int no_rover, 
   if (r->soil_var >= 0) soil = r->soils[s];
   SimCaseDef d = {.scenario = c->scenario, .variant = c->variant, .rover = r->fam[fam].path,
                   .soil = soil, .model = c->has_model ? c->model : NULL,
-                  .ovr = c->ovr, .novr = c->novr, .duration_s = c->duration_s,
+                  .ovr = c->ovr, .novr = c->novr, .duration_s = c->duration_s, .dt_s = c->dt_s,
                   .speed_m_s = c->speed_m_s > 0 ? c->speed_m_s : -1, .goal_m = c->goal_m,
                   .assets_dir = r->assets, .plugin_builtin = r->plugins[0] ? r->plugins : NULL,
                   .no_rover = no_rover, .rover_label = c->labels[0],
@@ -422,6 +422,7 @@ static int read_case(RoverEval *r, int k, char *err, size_t err_size) {
   relative_to(p->file, oc->scenario, c->scenario, sizeof c->scenario);
   c->variant = oc->variant;
   c->duration_s = oc->duration_s;
+  c->dt_s = oc->dt_s;
   c->speed_m_s = oc->speed_m_s;
   c->goal_m = oc->goal_m;
   const cJSON *soil = cJSON_GetObjectItemCaseSensitive(oc->json, "soil");
@@ -460,8 +461,11 @@ static int read_case(RoverEval *r, int k, char *err, size_t err_size) {
   snprintf(c->labels[1], sizeof c->labels[1], "$.cases[%d].soil", k);
   snprintf(c->labels[2], sizeof c->labels[2], "%s: $.cases[%d].duration_s: value", p->file, k);
   snprintf(c->labels[3], sizeof c->labels[3], "%s: $.cases[%d].speed: value", p->file, k);
-  snprintf(c->labels[4], sizeof c->labels[4], "%s: $.cases[%d] (scenario %s): dt_s", p->file, k,
-           oc->scenario);
+  if (oc->dt_s > 0)
+    snprintf(c->labels[4], sizeof c->labels[4], "%s: $.cases[%d].dt_s: value", p->file, k);
+  else
+    snprintf(c->labels[4], sizeof c->labels[4], "%s: $.cases[%d] (scenario %s): dt_s", p->file, k,
+             oc->scenario);
   snprintf(c->labels[5], sizeof c->labels[5], "%s: $.cases[%d].set:", p->file, k);
   return 0;
 }

@@ -88,6 +88,10 @@ roverlab_optim_bad(minmax_without_good problem_minmax_without_good.json
   "problem_minmax_without_good.json: $.objectives[1]:" "without good and bad" "expected both for \"method\": \"minmax\"")
 roverlab_optim_bad(bad_op problem_bad_op.json
   "problem_bad_op.json: $.constraints[1].op:" "value \"=>\"" "expected \">=\" or \"<=\"")
+roverlab_optim_bad(negative_dt problem_negative_dt.json
+  "problem_negative_dt.json: $.cases[1].dt_s:" "value -0.005" "expected a positive number in s")
+roverlab_optim_bad(large_dt problem_large_dt.json
+  "problem_large_dt.json: $.cases[1].dt_s:" "value 0.2" "expected a time step of at most 0.05 s")
 roverlab_optim_bad(no_rover problem_no_rover.json
   "problem_no_rover.json: $.rover:" "missing required field" "or a \"benchmark\"")
 roverlab_optim_bad(duplicate_variable problem_duplicate_variable.json

@@ -1,13 +1,16 @@
-/* test_design_steps.c - the default step converges over a search's design space, not only on
- * the default design: random designs of exomars_robust (its variables and bounds, read from
- * assets/problems/exomars_robust.json) on plane_stones, at the scenario's step and at half of
- * it, end with the same outcome and an average power within 2 %.
- *   Measured over 30 designs (tests of this kind at 5 and 2.5 ms): the tree solve with the
- * wheel-stone contact checked along the axle, power 0.1 % apart in the median, 0.3 % at the
- * 90th percentile, 0.4 % at worst, no outcome apart; with ODE's dense solve, whose friction
- * bound is mu times the push it has when it reaches the friction row, 1.2 %, 4.5 % and 13 %;
- * without the axle check one design of 30 ended "unstable" at half the step, deep in a stone
- * it was not touching.
+/* test_design_steps.c - the steps a search runs at converge over its design space, not only on
+ * the default design: random designs of exomars_robust (its variables and bounds, and each
+ * case with its overrides and its dt_s, read from assets/problems/exomars_robust.json), each
+ * case at its step and at half of it, end with the same outcome and an average power within
+ * 4 %.
+ *   Measured over 30 designs (60 on the stone fields) at each case's step against half of it:
+ * step_down at 5 ms 0.5 % apart in the median, 2.0 % at worst; plane_step (0.1 m) at 10 ms
+ * 0.05 %, 0.2 %; gaussian_stones at 7.5 ms 0.3 %, 3.5 %; plane_stones at 7.5 ms 0.1 %, 0.9 %.
+ * At 10 ms one gaussian_stones design of 60 read 12 % low (4.15 W; 4.67, 4.76, 4.72, 4.71 W at
+ * 7.5, 5, 2.5, 1.25 ms). On plane_stones at 5 ms, with ODE's dense solve, whose friction bound
+ * is mu times the push it has when it reaches the friction row, the median was 1.2 % and the
+ * worst 13 %; without the wheel-stone contact checked along the axle one design of 30 ended
+ * "unstable" at half the step, deep in a stone it was not touching.
  *   And two designs of an exomars_robust search that ODE's cylinder-convex collider ended
  * unstable on plane_stones (wheel_rl 35.7 mm, wheel_ml 36.4 mm "deep" in a stone beside the
  * wheel and under a millimetre from it) complete, with the wheel-stone contact checked along
@@ -22,7 +25,7 @@
 #include "scenario.h"
 #include "testutil.h"
 
-#define DESIGNS 10
+#define DESIGNS 8
 #define MAX_VARS 16
 
 static char *slurp(const char *path) {
@@ -38,9 +41,20 @@ static char *slurp(const char *path) {
   return s;
 }
 
-static double run(const SimOverride *ovr, int novr, double dt_scale, SimOutcome *out) {
+#define MAX_CASES 8
+#define MAX_SETS 8
+
+typedef struct Case {
+  char scenario[64];
+  SimOverride set[MAX_SETS];
+  int nset;
+  double dt_s; /* 0: the scenario's */
+} Case;
+
+static double run(const Case *k, const SimOverride *ovr, int novr, double dt_scale, SimOutcome *out) {
   SimRover *rv = tu_rover("exomars", ovr, novr);
-  SimScenario *sc = tu_scenario("plane_stones", NULL, 0);
+  SimScenario *sc = tu_scenario(k->scenario, k->set, k->nset);
+  if (k->dt_s > 0) sc->dt_s = k->dt_s;
   sc->dt_s *= dt_scale;
   SimSoilSet *soils = tu_soils(sc, 0);
   SimRunOptions o = {.soils = soils};
@@ -73,9 +87,25 @@ int main(void) {
     lo[v] = cJSON_GetObjectItemCaseSensitive(e, "min")->valuedouble;
     hi[v] = cJSON_GetObjectItemCaseSensitive(e, "max")->valuedouble;
   }
+  const cJSON *cases = cJSON_GetObjectItemCaseSensitive(p, "cases");
+  int nk = cJSON_GetArraySize(cases);
+  ENSURE(nk > 0 && nk <= MAX_CASES);
+  Case k[MAX_CASES];
+  memset(k, 0, sizeof k);
+  for (int c = 0; c < nk && c < MAX_CASES; c++) {
+    const cJSON *e = cJSON_GetArrayItem(cases, c), *set = cJSON_GetObjectItemCaseSensitive(e, "set");
+    const cJSON *dt = cJSON_GetObjectItemCaseSensitive(e, "dt_s"), *it;
+    snprintf(k[c].scenario, sizeof k[c].scenario, "%s", cJSON_GetObjectItemCaseSensitive(e, "scenario")->valuestring);
+    if (cJSON_IsNumber(dt)) k[c].dt_s = dt->valuedouble;
+    cJSON_ArrayForEach(it, set) {
+      if (k[c].nset == MAX_SETS) break;
+      snprintf(k[c].set[k[c].nset].name, sizeof k[c].set[0].name, "%s", it->string);
+      k[c].set[k[c].nset++].value = it->valuedouble;
+    }
+  }
   unsigned long long s = 0x9E3779B97F4A7C15ULL;
-  double worst = 0, sum = 0;
-  int completed = 0;
+  double worst[MAX_CASES] = {0}, sum[MAX_CASES] = {0};
+  int completed[MAX_CASES] = {0};
   for (int d = 0; d < DESIGNS; d++) {
     SimOverride ovr[MAX_VARS];
     for (int v = 0; v < nv; v++) {
@@ -86,17 +116,19 @@ int main(void) {
       snprintf(ovr[v].name, sizeof ovr[v].name, "%s", names[v]);
       ovr[v].value = lo[v] + u * (hi[v] - lo[v]);
     }
-    SimOutcome o1, o2;
-    double p1 = run(ovr, nv, 1.0, &o1), p2 = run(ovr, nv, 0.5, &o2);
-    double rel = fabs(p1 - p2) / p2;
-    printf("design %d: %s %.4f W at the step, %s %.4f W at half of it (%.2f %%)\n", d,
-           sim_outcome_name(o1), p1, sim_outcome_name(o2), p2, 100 * rel);
-    ENSURE(o1 == o2);
-    if (o1 != SIM_COMPLETED || o2 != SIM_COMPLETED) continue;
-    completed++;
-    sum += rel;
-    if (rel > worst) worst = rel;
-    ENSURE(rel < 0.02);
+    for (int c = 0; c < nk && c < MAX_CASES; c++) {
+      SimOutcome o1, o2;
+      double p1 = run(&k[c], ovr, nv, 1.0, &o1), p2 = run(&k[c], ovr, nv, 0.5, &o2);
+      double rel = fabs(p1 - p2) / p2;
+      printf("design %d on %s: %s %.4f W at the step, %s %.4f W at half of it (%.2f %%)\n", d,
+             k[c].scenario, sim_outcome_name(o1), p1, sim_outcome_name(o2), p2, 100 * rel);
+      ENSURE(o1 == o2);
+      if (o1 != SIM_COMPLETED || o2 != SIM_COMPLETED) continue;
+      completed[c]++;
+      sum[c] += rel;
+      if (rel > worst[c]) worst[c] = rel;
+      ENSURE(rel < 0.04);
+    }
   }
   static const double beside[2][7] = {
       {0.133465611337, 0.0851053677589, 1.56259275761, 0.624780730199, -0.536739682719,
@@ -113,13 +145,19 @@ int main(void) {
       ovr[v].value = beside[d][v];
     }
     SimOutcome o;
-    double pw = run(ovr, 7, 1.0, &o);
+    Case stones = {.scenario = "plane_stones"};
+    for (int c = 0; c < nk && c < MAX_CASES; c++)
+      if (strcmp(k[c].scenario, "plane_stones") == 0) stones = k[c];
+    double pw = run(&stones, ovr, 7, 1.0, &o);
     printf("design beside a stone %d: %s, %.3f W\n", d + 1, sim_outcome_name(o), pw);
     ENSURE(o == SIM_COMPLETED);
   }
-  printf("%d of %d designs completed at both steps; power apart by %.2f %% on average, %.2f %% "
-         "at worst\n", completed, DESIGNS, 100 * sum / (completed ? completed : 1), 100 * worst);
-  ENSURE(completed >= DESIGNS - 1); /* the space is mostly feasible: 1,890 of 1,900 completed */
+  for (int c = 0; c < nk && c < MAX_CASES; c++) {
+    printf("%s: %d of %d designs completed at both steps; power apart by %.2f %% on average, "
+           "%.2f %% at worst\n", k[c].scenario, completed[c], DESIGNS,
+           100 * sum[c] / (completed[c] ? completed[c] : 1), 100 * worst[c]);
+    ENSURE(completed[c] >= DESIGNS - 1); /* the space is mostly feasible: 1,890 of 1,900 completed */
+  }
   cJSON_Delete(p);
   free(text);
   return ENSURE_DONE();
