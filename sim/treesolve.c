@@ -629,15 +629,16 @@ int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *i
     memcpy(t->x, t->aub, (size_t)t->nu * n * sizeof(double));
     tree_forward(t, t->x, n, 1);
     for (int q = 0; q < n; q++) t->rb[q] = t->rhs[t->b_row[q]];
-    for (int u = 0; u < t->nu; u++) {
+    for (int u = 0; u < t->nu; u++) { /* row u of Y is zero outside its group's columns */
       const double *yu = t->x + (size_t)u * n;
       double zu = t->z[u];
-      for (int q = 0; q < n; q++) {
+      int g = t->row_group[t->u_row[u]], c0 = t->col0[g], c1 = t->col1[g];
+      for (int q = c0; q < c1; q++) {
         double yq = yu[q];
         if (yq == 0) continue;
         t->rb[q] -= yq * zu;
         double *sq = t->s + (size_t)q * n;
-        for (int p = 0; p <= q; p++) sq[p] -= yq * yu[p];
+        for (int p = c0; p <= q; p++) sq[p] -= yq * yu[p];
       }
     }
     for (int q = 0; q < n; q++)
