@@ -37,7 +37,7 @@ if ! "$cc" -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=unde
     -fno-omit-frame-pointer -D_DEFAULT_SOURCE -std=c11 \
     -I "$root/sim/include" -I "$root/sim" -I "$root/terra" -I/usr/include/cjson \
     "$here/fuzz_loaders.c" "$root"/sim/*.c "$root"/terra/*.c \
-    -lode -lcjson -lmatheval -lpng -lqhull_r -lm -o "$tmp/fuzz_loaders" 2>"$tmp/build.log"; then
+    -lode -lcjson -lmatheval -lpng -lqhull_r -llapacke -lopenblas -lm -o "$tmp/fuzz_loaders" 2>"$tmp/build.log"; then
   cat "$tmp/build.log" >&2
   echo "$0: the build failed" >&2
   exit 2
