@@ -93,6 +93,7 @@ typedef struct Search {
   int ck_fd[2];   /* checkpoint.json.tmp and checkpoint.json, open (write_checkpoint), -1 */
   long ck_len[2]; /* their lengths [bytes] as written here */
   char ck_path[2][1300]; /* their paths */
+  int ck_dir;     /* the output folder, open for its fsync (write_checkpoint), -1 */
   int kid_nslot;  /* a power of two, at least twice the population */
   uint64_t signature; /* problem_signature, once */
 } Search;
@@ -1070,10 +1071,17 @@ static size_t checkpoint_text(Search *s) {
  * to nothing (its auto_da_alloc), ~70 us of this process's CPU time a checkpoint of 100
  * designs of 30 variables, which was most of what a checkpoint cost. Both files stay open
  * (ck_fd[0] the temporary one, ck_fd[1] checkpoint.json; the exchange swaps them), which
- * saves an open a checkpoint. A kill leaves checkpoint.json whole, the old one or the new;
- * nothing is forced to disk (no fsync, as before). Where the exchange is not supported, a
- * rename over checkpoint.json. */
-static int write_checkpoint(Search *s) {
+ * saves an open a checkpoint. A kill leaves checkpoint.json whole, the old one or the new.
+ * A power cut could leave it a name for data never written (the exchange, unlike a rename
+ * over it, does not make ext4 write the file out first), so after a generation of at least
+ * CHECKPOINT_SYNC_S the data of the files it counts (evaluations.csv, history.csv, the
+ * journal) and its own go to disk before the exchange and the folder after it (fdatasync,
+ * fsync): on this machine 0.33 ms in the median and 256 ms at worst over 20, at
+ * most 2.6 % of such a generation. Shorter generations (the benchmarks') are cheaper to run
+ * again than to force to disk. Where the exchange is not supported, a rename over
+ * checkpoint.json. */
+#define CHECKPOINT_SYNC_S 10.0
+static int write_checkpoint(Search *s, double gen_wall_s) {
   const char *tmp = s->ck_path[0], *fin = s->ck_path[1];
   size_t len = checkpoint_text(s);
   if (s->ck_fd[0] < 0) {
@@ -1094,6 +1102,14 @@ static int write_checkpoint(Search *s) {
     if (ftruncate(fd, (off_t)len)) return -1;
   }
   s->ck_len[0] = (long)len;
+  int sync = gen_wall_s >= CHECKPOINT_SYNC_S;
+  if (sync) { /* the files the checkpoint counts first (a resume refuses shorter ones), then it */
+    FILE *counted[3] = {s->evals, s->hist, s->arch.journal};
+    for (int k = 0; k < 3; k++)
+      if (counted[k] && (fflush(counted[k]) || fdatasync(fileno(counted[k])))) return -1;
+    if (s->ck_dir < 0) s->ck_dir = open(s->opt->out_dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fdatasync(fd)) return -1;
+  }
   if (s->ck_fd[1] >= 0 && renameat2(AT_FDCWD, tmp, AT_FDCWD, fin, RENAME_EXCHANGE) == 0) {
     /* the names swapped: the file written is checkpoint.json, the other the temporary one */
     int t = s->ck_fd[0];
@@ -1102,7 +1118,7 @@ static int write_checkpoint(Search *s) {
     s->ck_len[0] = s->ck_len[1];
     s->ck_fd[1] = t;
     s->ck_len[1] = l;
-    return 0;
+    return sync && s->ck_dir >= 0 ? fsync(s->ck_dir) : 0;
   }
   /* the first checkpoint of this call, or no exchange on this file system: the file written
    * replaces checkpoint.json, the next temporary file is a new one */
@@ -1111,7 +1127,7 @@ static int write_checkpoint(Search *s) {
   s->ck_fd[1] = s->ck_fd[0];
   s->ck_len[1] = s->ck_len[0];
   s->ck_fd[0] = -1;
-  return 0;
+  return sync && s->ck_dir >= 0 ? fsync(s->ck_dir) : 0;
 }
 
 static int hex_array(const cJSON *a, double *out, int n) {
@@ -1432,6 +1448,7 @@ static void search_free(Search *s) {
   free(s->kid_hash);
   for (int t = 0; t < 2; t++)
     if (s->ck_fd[t] >= 0) close(s->ck_fd[t]);
+  if (s->ck_dir >= 0) close(s->ck_dir);
   free(s->todo_hex);
   free(s->todo_of);
   free(s->todo);
@@ -1541,7 +1558,7 @@ static int end_generation(Search *s, int resumed, double t_gen, long evals_gen, 
     s->hist_bytes += n;
     if (fflush(s->hist) || ferror(s->hist)) s->write_error = 1;
     double t1 = cpu_now_s();
-    if (write_checkpoint(s)) s->write_error = 1;
+    if (write_checkpoint(s, t - t_gen)) s->write_error = 1;
     s->checkpoint_s += cpu_now_s() - t1;
   }
   sum->generations = s->generation + 1;
@@ -1639,7 +1656,7 @@ int optim_run(const OptimProblem *p, const OptimEvaluator *ev, const OptimRunOpt
   s.alpha = (s.msel == 2) ? p->alg.alpha : 0;
   s.ref_source = "initial population";
   s.signature = problem_signature(p);
-  s.ck_fd[0] = s.ck_fd[1] = -1;
+  s.ck_fd[0] = s.ck_fd[1] = s.ck_dir = -1;
   snprintf(s.ck_path[0], sizeof s.ck_path[0], "%s/checkpoint.json.tmp", opt->out_dir);
   snprintf(s.ck_path[1], sizeof s.ck_path[1], "%s/checkpoint.json", opt->out_dir);
   s.t0 = now_s();
