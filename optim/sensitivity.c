@@ -3,6 +3,7 @@
  * objective the least-squares plane through the results (LAPACK dgels), whose slopes are the
  * gradient; normalised as elasticities (g x0 / f0) and as the change over a variable's whole
  * range relative to f0. */
+#include <cblas.h>
 #include <errno.h>
 #include <lapacke.h>
 #include <math.h>
@@ -221,6 +222,7 @@ int optim_sensitivity(const OptimProblem *p, const OptimEvaluator *ev, const dou
   }
   memcpy(a_copy, a, sizeof(double) * (size_t)used * (size_t)nu);
   memcpy(b_copy, b, sizeof(double) * (size_t)used * (size_t)nobj);
+  openblas_set_num_threads(1); /* a small problem: OpenBLAS's pool would spin after it */
   lapack_int info = LAPACKE_dgels(LAPACK_ROW_MAJOR, 'N', used, nu, nobj, a, nu, b, nobj);
   if (info < 0) {
     snprintf(err, err_size, "dgels: argument %d is invalid", (int)-info);

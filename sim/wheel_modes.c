@@ -17,6 +17,7 @@
 #include "run_internal.h"
 #include "vec3.h"
 /* after ODE's headers: lapacke.h brings complex.h, whose I macro they use as a name */
+#include <cblas.h>
 #include <lapacke.h>
 #undef I
 
@@ -105,6 +106,10 @@ static int joint_rows(const SimRover *rv, double *g, int (*gb)[2]) {
 }
 
 double sim_rover_wheel_mode(const SimRover *rv, int *wheel) {
+  /* one thread: these matrices are small, and OpenBLAS's pool, once woken, spins between
+   * calls (sched_yield) on the cores the other workers of a search run on: with two workers
+   * on two cores it took 45 % more CPU time than the evaluation itself */
+  openblas_set_num_threads(1);
   int nb = rv->nbody, n = 6 * nb, nw = rv->nwheel, nj = 3 * nw;
   if (nw == 0) return 0;
   int ncmax = 6 * rv->njoint > 1 ? 6 * rv->njoint : 1;
