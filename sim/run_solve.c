@@ -19,25 +19,6 @@
 /* the rows' owners, for the joints' feedback */
 enum { OWN_HINGE, OWN_ROW, OWN_CONTACT, OWN_SOIL };
 
-static int inv3(const double *a, int lda, double out[9]) {
-  double c00 = a[lda + 1] * a[2 * lda + 2] - a[lda + 2] * a[2 * lda + 1];
-  double c01 = a[lda + 2] * a[2 * lda + 0] - a[lda + 0] * a[2 * lda + 2];
-  double c02 = a[lda + 0] * a[2 * lda + 1] - a[lda + 1] * a[2 * lda + 0];
-  double det = a[0] * c00 + a[1] * c01 + a[2] * c02;
-  if (!(fabs(det) > 0)) return -1;
-  double id = 1.0 / det;
-  out[0] = c00 * id;
-  out[1] = (a[2] * a[2 * lda + 1] - a[1] * a[2 * lda + 2]) * id;
-  out[2] = (a[1] * a[lda + 2] - a[2] * a[lda + 1]) * id;
-  out[3] = c01 * id;
-  out[4] = (a[0] * a[2 * lda + 2] - a[2] * a[2 * lda + 0]) * id;
-  out[5] = (a[2] * a[lda + 0] - a[0] * a[lda + 2]) * id;
-  out[6] = c02 * id;
-  out[7] = (a[1] * a[2 * lda + 0] - a[0] * a[2 * lda + 1]) * id;
-  out[8] = (a[0] * a[lda + 1] - a[1] * a[lda + 0]) * id;
-  return 0;
-}
-
 void sim_run_tree_free(SimRun *run) {
   sim_tree_free(run->tree);
   free(run->tree_rows);
@@ -106,7 +87,7 @@ int sim_run_tree_init(SimRun *run) {
     dMass m;
     dBodyGetMass(run->solid[s], &m);
     run->tree_inv_m[s] = 1.0 / m.mass;
-    if (inv3(m.I, 4, run->tree_inv_Ib[s])) return 0;
+    if (mat3_inverse(m.I, 4, run->tree_inv_Ib[s])) return 0;
   }
   int max_rows = 6 * nh + 3 * TREE_CONTACTS;
   run->tree = sim_tree_create(ns, parent, max_rows);
@@ -353,7 +334,7 @@ int sim_run_tree_step(SimRun *run, double h) {
       double cm[9] = {0, L[2], -L[1], -L[2], 0, L[0], L[1], -L[0], 0};
       for (int i = 0; i < 9; i++) It[i] = cm[i] * h + I[i];
       for (int i = 0; i < 3; i++) L[i] *= rh;
-      if (inv3(It, 3, itInv) == 0) {
+      if (mat3_inverse(It, 3, itInv) == 0) {
         double M[9];
         for (int i = 0; i < 3; i++)
           for (int j = 0; j < 3; j++)

@@ -46,12 +46,7 @@ static int apply_minv(const SimRover *rv, const double *x, double *y) {
     const SimBody *bd = &rv->body[b];
     const double *in = bd->inertia;
     double m[9] = {in[0], in[3], in[4], in[3], in[1], in[5], in[4], in[5], in[2]}, inv[9];
-    double c00 = m[4] * m[8] - m[5] * m[7], c01 = m[5] * m[6] - m[3] * m[8], c02 = m[3] * m[7] - m[4] * m[6];
-    double det = m[0] * c00 + m[1] * c01 + m[2] * c02;
-    if (!(bd->mass_kg > 0) || !(det > 0)) return -1;
-    inv[0] = c00 / det, inv[1] = (m[2] * m[7] - m[1] * m[8]) / det, inv[2] = (m[1] * m[5] - m[2] * m[4]) / det;
-    inv[3] = c01 / det, inv[4] = (m[0] * m[8] - m[2] * m[6]) / det, inv[5] = (m[2] * m[3] - m[0] * m[5]) / det;
-    inv[6] = c02 / det, inv[7] = (m[1] * m[6] - m[0] * m[7]) / det, inv[8] = (m[0] * m[4] - m[1] * m[3]) / det;
+    if (!(bd->mass_kg > 0) || mat3_inverse(m, 3, inv)) return -1;
     const double *xb = x + 6 * b;
     double *yb = y + 6 * b;
     for (int q = 0; q < 3; q++) yb[q] = xb[q] / bd->mass_kg;

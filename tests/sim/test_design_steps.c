@@ -22,30 +22,18 @@
 #include <string.h>
 
 #include "ensure.h"
+#include "optim.h"
 #include "scenario.h"
 #include "testutil.h"
 
 #define DESIGNS 8
 #define MAX_VARS 16
 
-static char *slurp(const char *path) {
-  FILE *f = fopen(path, "rb");
-  if (!f) return NULL;
-  fseek(f, 0, SEEK_END);
-  long n = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  char *s = malloc((size_t)n + 1);
-  if (s && fread(s, 1, (size_t)n, f) != (size_t)n) n = 0;
-  if (s) s[n] = '\0';
-  fclose(f);
-  return s;
-}
-
 #define MAX_CASES 8
 #define MAX_SETS 8
 
 typedef struct Case {
-  char scenario[64];
+  char scenario[512]; /* OptimCase.scenario: a name in assets/scenarios */
   SimOverride set[MAX_SETS];
   int nset;
   double dt_s; /* 0: the scenario's */
@@ -73,30 +61,23 @@ static double run(const Case *k, const SimOverride *ovr, int novr, double dt_sca
 int main(void) {
   char path[1024];
   snprintf(path, sizeof path, "%s/problems/exomars_robust.json", ROVERLAB_ASSETS_BUILD);
-  char *text = slurp(path);
-  ENSURE(text != NULL);
-  cJSON *p = cJSON_Parse(text);
-  const cJSON *vars = cJSON_GetObjectItemCaseSensitive(p, "variables");
-  int nv = cJSON_GetArraySize(vars);
-  ENSURE(nv > 0 && nv <= MAX_VARS);
-  char names[MAX_VARS][64];
-  double lo[MAX_VARS], hi[MAX_VARS];
-  for (int v = 0; v < nv; v++) {
-    const cJSON *e = cJSON_GetArrayItem(vars, v);
-    snprintf(names[v], sizeof names[v], "%s", cJSON_GetObjectItemCaseSensitive(e, "name")->valuestring);
-    lo[v] = cJSON_GetObjectItemCaseSensitive(e, "min")->valuedouble;
-    hi[v] = cJSON_GetObjectItemCaseSensitive(e, "max")->valuedouble;
+  /* the problem as the search reads it (optim_problem_load): its variables, and each case's
+   * scenario, overrides and step */
+  char err[2048];
+  OptimProblem *p = optim_problem_load(path, err, sizeof err);
+  if (!p) {
+    fprintf(stderr, "%s\n", err);
+    return EXIT_FAILURE;
   }
-  const cJSON *cases = cJSON_GetObjectItemCaseSensitive(p, "cases");
-  int nk = cJSON_GetArraySize(cases);
+  int nv = p->nvar, nk = p->ncase;
+  ENSURE(nv > 0 && nv <= MAX_VARS);
   ENSURE(nk > 0 && nk <= MAX_CASES);
   Case k[MAX_CASES];
   memset(k, 0, sizeof k);
   for (int c = 0; c < nk && c < MAX_CASES; c++) {
-    const cJSON *e = cJSON_GetArrayItem(cases, c), *set = cJSON_GetObjectItemCaseSensitive(e, "set");
-    const cJSON *dt = cJSON_GetObjectItemCaseSensitive(e, "dt_s"), *it;
-    snprintf(k[c].scenario, sizeof k[c].scenario, "%s", cJSON_GetObjectItemCaseSensitive(e, "scenario")->valuestring);
-    if (cJSON_IsNumber(dt)) k[c].dt_s = dt->valuedouble;
+    const cJSON *set = cJSON_GetObjectItemCaseSensitive(p->cases[c].json, "set"), *it;
+    snprintf(k[c].scenario, sizeof k[c].scenario, "%s", p->cases[c].scenario);
+    k[c].dt_s = p->cases[c].dt_s;
     cJSON_ArrayForEach(it, set) {
       if (k[c].nset == MAX_SETS) break;
       snprintf(k[c].set[k[c].nset].name, sizeof k[c].set[0].name, "%s", it->string);
@@ -113,8 +94,8 @@ int main(void) {
       s ^= s >> 7;
       s ^= s << 17;
       double u = (double)(s >> 11) / 9007199254740992.0;
-      snprintf(ovr[v].name, sizeof ovr[v].name, "%s", names[v]);
-      ovr[v].value = lo[v] + u * (hi[v] - lo[v]);
+      snprintf(ovr[v].name, sizeof ovr[v].name, "%s", p->vars[v].name);
+      ovr[v].value = p->vars[v].min + u * (p->vars[v].max - p->vars[v].min);
     }
     for (int c = 0; c < nk && c < MAX_CASES; c++) {
       SimOutcome o1, o2;
@@ -158,7 +139,6 @@ int main(void) {
            100 * sum[c] / (completed[c] ? completed[c] : 1), 100 * worst[c]);
     ENSURE(completed[c] >= DESIGNS - 1); /* the space is mostly feasible: 1,890 of 1,900 completed */
   }
-  cJSON_Delete(p);
-  free(text);
+  optim_problem_free(p);
   return ENSURE_DONE();
 }
