@@ -190,7 +190,7 @@ typedef struct SimRun {
   long long tree_prev_key[SIM_TREE_CONTACTS];
   int tree_prev_hold[SIM_TREE_CONTACTS][3];
   double tree_prev_guess[SIM_TREE_CONTACTS][3];
-  double tree_stat[3]; /* sums over tree steps: rows, bounded rows, pivoting passes */
+  long tree_guess[2]; /* tree solves whose guess (treesolve.h) held, and that it did not */
   long tree_steps, tree_declined, tree_frozen; /* and solves whose friction bounds froze */ /* steps solved on the tree; steps it left to ODE */
   unsigned long ode_seed; /* ODE's random state for this run (QuickStep reorders rows with it) */
 } SimRun;

@@ -353,12 +353,10 @@ int sim_run_tree_step(SimRun *run, double h) {
                      (const double(*)[6])vh, h, run->tree_lambda))
     return -1;
   {
-    int nbd, np, fr;
-    sim_tree_last(run->tree, &nbd, &np, &fr);
+    int fr, guess = sim_tree_last_guess(run->tree);
+    sim_tree_last(run->tree, NULL, NULL, &fr);
     run->tree_frozen += fr;
-    run->tree_stat[0] += n;
-    run->tree_stat[1] += nbd;
-    run->tree_stat[2] += np;
+    if (guess >= 0) run->tree_guess[!guess]++;
   }
   /* the bounded rows' ends, for the next solve's start */
   int np = 0;

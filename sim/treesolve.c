@@ -16,6 +16,12 @@
 #define LCP_BLOCK_PASSES 8 /* passes that move every violating row at once, then one at a time */
 #define LCP_FREEZE_PASSES 60 /* passes after which friction bounds stay at the pushes they have */
 
+/* a row in the guessed solve (sim_tree_solve): pivoted as bounded, solved as unbounded (its
+ * last solve ended within its bounds), or left out with no force (its last solve held it at a
+ * bound of zero force: a contact that parted, with its friction) */
+enum { GUESS_PIVOT, GUESS_FREE, GUESS_NONE_LO, GUESS_NONE_HI };
+#define ROW_LEFT_OUT (-2) /* row_group of a row left out */
+
 struct SimTree {
   int nb, max_rows, ng;
   int *parent, *pos;          /* per body */
@@ -38,7 +44,9 @@ struct SimTree {
   int *lo_pos;                /* per body: the first place of its subtree in the walk */
   int *col0, *col1;           /* per group: the bounded columns that can be nonzero in it */
   int *bkey, *bsorted;        /* bounded rows: place of their deeper body; sorted order */
-  int last_passes, last_frozen;
+  unsigned char *guess;       /* per row, for the guessed solve: GUESS_* */
+  double *force;              /* per body: the rows' force and torque (the guess's check) */
+  int last_passes, last_frozen, last_guess;
 };
 
 static void *zalloc(size_t n, size_t size) { return calloc(n ? n : 1, size); }
@@ -78,6 +86,8 @@ void sim_tree_free(SimTree *t) {
   free(t->bkey);
   free(t->bsorted);
   free(t->fset);
+  free(t->guess);
+  free(t->force);
   free(t);
 }
 
@@ -183,10 +193,12 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
   t->col1 = zalloc(G, sizeof(int));
   t->bkey = zalloc(B, sizeof(int));
   t->bsorted = zalloc(B, sizeof(int));
+  t->guess = zalloc(R, 1);
+  t->force = zalloc((size_t)nbody * 6, sizeof(double));
   if (!t->gsize || !t->goff || !t->gfill || !t->row_group || !t->row_at || !t->u_row ||
       !t->b_row || !t->blk || !t->arena || !t->jm || !t->rhs || !t->inc_start || !t->inc || !t->gather ||
       !t->z || !t->aub || !t->x || !t->s || !t->rb || !t->lb || !t->work || !t->sff ||
-      !t->state || !t->fset || !t->col0 || !t->col1 || !t->bkey || !t->bsorted)
+      !t->state || !t->fset || !t->col0 || !t->col1 || !t->bkey || !t->bsorted || !t->guess || !t->force)
     goto fail;
   return t;
 fail:
@@ -197,8 +209,11 @@ fail:
 }
 
 int sim_tree_row_hold(const SimTree *t, int i) {
+  if (t->row_group[i] == ROW_LEFT_OUT) return t->guess[i] == GUESS_NONE_HI ? 2 : 1;
   return t->row_group[i] >= 0 ? 0 : t->state[t->row_at[i]];
 }
+
+int sim_tree_last_guess(const SimTree *t) { return t->last_guess; }
 
 void sim_tree_last(const SimTree *t, int *bounded, int *passes, int *frozen) {
   if (bounded) *bounded = t->nbnd;
@@ -411,9 +426,10 @@ static int lcp(SimTree *t, const SimTreeRow *rows, int n, double *l) {
   return -2;
 }
 
-int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *inv_m,
-                   const double (*inv_I)[9], const double (*vh)[6], double h, double *lambda) {
-  if (nrow > t->max_rows) return -1;
+/* the problem, with the bounded rows as t->guess says (guess) or all pivoted */
+static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const double *inv_m,
+                       const double (*inv_I)[9], const double (*vh)[6], double h, double *lambda,
+                       int guess) {
   int ng = t->ng, nb = t->nb;
   double rh = 1.0 / h;
   /* classify: a group for each unbounded row, the bounded ones apart */
@@ -428,7 +444,10 @@ int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *i
     else if (t->parent[a] == b) g = 2 * t->pos[a] + 1;
     else if (t->parent[b] == a) g = 2 * t->pos[b] + 1;
     else return -1;
-    if (is_bounded(r)) {
+    int how = !is_bounded(r) ? GUESS_FREE : guess ? t->guess[i] : GUESS_PIVOT;
+    if (how >= GUESS_NONE_LO) {
+      t->row_group[i] = ROW_LEFT_OUT;
+    } else if (how == GUESS_PIVOT) {
       if (t->nbnd >= TREE_MAX_BOUNDED) return -1;
       t->row_group[i] = -1;
       t->row_at[i] = t->nbnd;
@@ -522,7 +541,7 @@ int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *i
   memset(t->inc_start, 0, (size_t)(nb + 1) * sizeof(int));
   for (int i = 0; i < nrow; i++)
     for (int s = 0; s < 2; s++)
-      if (rows[i].body[s] >= 0) t->inc_start[rows[i].body[s] + 1]++;
+      if (rows[i].body[s] >= 0 && t->row_group[i] != ROW_LEFT_OUT) t->inc_start[rows[i].body[s] + 1]++;
   for (int b = 0; b < nb; b++) t->inc_start[b + 1] += t->inc_start[b];
   {
     int *fill = t->gfill; /* reused: per body fill count (nb <= ng) */
@@ -530,7 +549,7 @@ int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *i
     for (int i = 0; i < nrow; i++)
       for (int s = 0; s < 2; s++) {
         int bd = rows[i].body[s];
-        if (bd >= 0) t->inc[t->inc_start[bd] + fill[bd]++] = 2 * i + s;
+        if (bd >= 0 && t->row_group[i] != ROW_LEFT_OUT) t->inc[t->inc_start[bd] + fill[bd]++] = 2 * i + s;
       }
   }
   /* A_UU: per body, every pair of its unbounded rows, taken in the unbounded order (the
@@ -656,6 +675,66 @@ int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *i
   }
   tree_backward(t, t->z, 1);
   for (int i = 0; i < nrow; i++)
-    lambda[i] = t->row_group[i] >= 0 ? t->z[t->row_at[i]] : t->lb[t->row_at[i]];
+    lambda[i] = t->row_group[i] >= 0 ? t->z[t->row_at[i]]
+                : t->row_group[i] == ROW_LEFT_OUT ? 0.0 : t->lb[t->row_at[i]];
   return 0;
+}
+
+/* 0 when the guessed solve is the problem's: its free rows end within their bounds, and the
+ * rows left out would not pull (w of the sign of the bound they sit at) */
+static int guess_holds(SimTree *t, const SimTreeRow *rows, int nrow, const double *lambda) {
+  for (int i = 0; i < nrow; i++) {
+    if (t->guess[i] != GUESS_FREE) continue;
+    const SimTreeRow *r = &rows[i];
+    double sc = r->findex >= 0 ? fabs(lambda[r->findex]) : 1.0, tol = 1e-9 * (1.0 + fabs(lambda[i]));
+    if (lambda[i] < r->lo * sc - tol || lambda[i] > r->hi * sc + tol) return -1;
+  }
+  memset(t->force, 0, (size_t)t->nb * 6 * sizeof(double));
+  for (int i = 0; i < nrow; i++)
+    for (int s = 0; s < 2 && lambda[i] != 0; s++)
+      if (rows[i].body[s] >= 0)
+        for (int q = 0; q < 6; q++) t->force[rows[i].body[s] * 6 + q] += rows[i].J[s][q] * lambda[i];
+  for (int i = 0; i < nrow; i++) {
+    if (t->guess[i] < GUESS_NONE_LO || rows[i].findex >= 0) continue;
+    double w = -t->rhs[i], tol = 1e-9 * (1.0 + fabs(t->rhs[i]));
+    for (int s = 0; s < 2; s++)
+      if (rows[i].body[s] >= 0) w += dot6(t->jm + (size_t)i * 12 + 6 * s, t->force + rows[i].body[s] * 6);
+    if (t->guess[i] == GUESS_NONE_LO ? w < -tol : w > tol) return -1;
+  }
+  return 0;
+}
+
+int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *inv_m,
+                   const double (*inv_I)[9], const double (*vh)[6], double h, double *lambda) {
+  if (nrow > t->max_rows) return -1;
+  /* the guess, from where the last solve left each bounded row: within its bounds, solved as
+   * unbounded; held at a bound of no force, left out; otherwise pivoted. A friction row goes
+   * with its normal row when that is left out (its bounds are then zero), and otherwise is
+   * pivoted with it unless both are free (the pivoting moves a friction row's bounds with its
+   * normal row's force) */
+  int nguess = 0;
+  for (int i = 0; i < nrow; i++) {
+    const SimTreeRow *r = &rows[i];
+    int g = GUESS_PIVOT;
+    if (!is_bounded(r)) g = GUESS_FREE;
+    else if (r->hold == 0) g = GUESS_FREE;
+    else if (r->findex < 0 && r->hold == 1 && r->lo == 0) g = GUESS_NONE_LO;
+    else if (r->findex < 0 && r->hold == 2 && r->hi == 0) g = GUESS_NONE_HI;
+    t->guess[i] = (unsigned char)g;
+  }
+  for (int pass = 0; pass < 2; pass++)
+    for (int i = 0; i < nrow; i++) {
+      int f = rows[i].findex;
+      if (f < 0 || f >= nrow) continue;
+      if (t->guess[f] >= GUESS_NONE_LO) t->guess[i] = GUESS_NONE_LO;
+      else if (t->guess[i] != GUESS_FREE || t->guess[f] != GUESS_FREE) t->guess[i] = t->guess[f] = GUESS_PIVOT;
+    }
+  for (int i = 0; i < nrow; i++) nguess += is_bounded(&rows[i]) && t->guess[i] != GUESS_PIVOT;
+  t->last_guess = -1;
+  if (nguess) {
+    int rc = solve_split(t, rows, nrow, inv_m, inv_I, vh, h, lambda, 1);
+    t->last_guess = rc == 0 && guess_holds(t, rows, nrow, lambda) == 0;
+    if (t->last_guess) return 0;
+  }
+  return solve_split(t, rows, nrow, inv_m, inv_I, vh, h, lambda, 0);
 }

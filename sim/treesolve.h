@@ -12,7 +12,9 @@
  * body to its parent. Rows without bounds are grouped per tree edge and per body's world rows;
  * in the order of a post-order walk (a body's world rows, then the rows to its parent) the
  * groups' block Cholesky factorization of A has no fill. Bounded rows are then a small dense
- * problem on the Schur complement, solved by pivoting on its active set. */
+ * problem on the Schur complement, solved by pivoting on its active set. A solve first tries
+ * the guess that every bounded row ends where its last solve left it (sim_tree_last_guessed):
+ * most rows then join the groups, and the pivoting is left with the sliding contacts. */
 #ifndef ROVERLAB_SIM_TREESOLVE_H
 #define ROVERLAB_SIM_TREESOLVE_H
 
@@ -52,5 +54,12 @@ int sim_tree_row_hold(const SimTree *t, int i);
  * settling: the friction bounds are then those of the pushes of that pass, as ODE's are those
  * of the pushes its solve has when it reaches the friction rows) */
 void sim_tree_last(const SimTree *t, int *bounded, int *passes, int *frozen);
+
+/* the last solve's guess, from where the rows' hold fields say their last solve left them:
+ * bounded rows left within their bounds solved as unbounded, rows held at a bound of no force
+ * (a contact that parted) left out, the others pivoted from their holds. 1: it held (its free
+ * rows ended within their bounds, and the rows left out would not pull); 0: it did not, and
+ * the solve pivoted every bounded row; -1: there was nothing to guess */
+int sim_tree_last_guess(const SimTree *t);
 
 #endif

@@ -32,7 +32,7 @@ static double apart(const SimRun *a, const SimRun *b) {
 
 typedef struct Side {
   int tree_on;
-  long steps, tree_steps, declined, frozen;
+  long steps, tree_steps, declined, frozen, guess_held, guess_failed;
   double apart_m, power[2]; /* tree, ODE [W] */
   SimOutcome outcome[2];
 } Side;
@@ -59,15 +59,18 @@ static Side side_by_side(const char *family, const char *name, double t_end) {
   r.tree_steps = a->tree_steps;
   r.declined = a->tree_declined;
   r.frozen = a->tree_frozen;
+  r.guess_held = a->tree_guess[0];
+  r.guess_failed = a->tree_guess[1];
   r.outcome[0] = sim_run_metrics(a)->outcome;
   r.outcome[1] = sim_run_metrics(b)->outcome;
   r.power[0] = sim_run_metrics(a)->avg_power_W;
   r.power[1] = sim_run_metrics(b)->avg_power_W;
   ENSURE(b->tree_on == 0 && b->tree_steps == 0);
   printf("%s on %s: %s; %ld of %ld steps on the tree, %ld declined, %ld solves with friction "
-         "bounds frozen; runs %.3g m apart at most; power %.4f W (tree) and %.4f W (ODE)\n",
+         "bounds frozen, guesses held in %ld and failed in %ld; runs %.3g m apart at most; power "
+         "%.4f W (tree) and %.4f W (ODE)\n",
          family, name, r.tree_on ? "a tree" : "not a tree", r.tree_steps, r.steps, r.declined,
-         r.frozen, r.apart_m, r.power[0], r.power[1]);
+         r.frozen, r.guess_held, r.guess_failed, r.apart_m, r.power[0], r.power[1]);
   sim_run_free(a);
   sim_run_free(b);
   if (soils) sim_soil_set_free(soils);

@@ -6,7 +6,11 @@
  *     the complementarity conditions of ODE's problem (treesolve.h), and for box bounds alone,
  *     whose answer is unique (A is positive definite), it is that of projected Gauss-Seidel
  *     run to convergence.
- *  3. Refusals: a cycle in the parents; a row between bodies that are not parent and child. */
+ *  3. Refusals: a cycle in the parents; a row between bodies that are not parent and child.
+ *  4. Warm starts: each bounded problem again, its rows started where the first solve left
+ *     them (as a run starts each step's): the guess is taken, and the answer is the first's;
+ *     started from random holds instead, wrong guesses are refused and the answer still meets
+ *     the complementarity conditions. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -147,15 +151,42 @@ static double bound(const Prob *p, const double *l, int i, int hi) {
   return p->r[i].findex >= 0 ? v * fabs(l[p->r[i].findex]) : v;
 }
 
-static int frozen_last;
-static int solve(const Prob *p, double *l) {
+static int frozen_last, guess_last;
+/* solves p into l; hold (if not NULL) gets where the solve left each row */
+static int solve_hold(const Prob *p, double *l, int *hold) {
   SimTree *t = sim_tree_create(p->nb, p->parent, NR);
   ENSURE(t != NULL);
   int rc = sim_tree_solve(t, p->r, p->n, p->inv_m, (const double(*)[9])p->inv_I,
                           (const double(*)[6])p->vh, p->h, l);
   sim_tree_last(t, NULL, NULL, &frozen_last);
+  guess_last = sim_tree_last_guess(t);
+  for (int i = 0; hold && i < p->n; i++) hold[i] = sim_tree_row_hold(t, i);
   sim_tree_free(t);
   return rc;
+}
+static int solve(const Prob *p, double *l) { return solve_hold(p, l, NULL); }
+
+/* the worst complementarity error of l (relative to the terms of A l), counting the bounded
+ * rows and those at a bound */
+static double compl_error(const Prob *p, const double *A, const double *b, const double *l,
+                          int *bounded_rows, int *at_bound) {
+  double worst = 0;
+  int n = p->n;
+  for (int i = 0; i < n; i++) {
+    double w = -b[i], scale = fabs(b[i]);
+    for (int j = 0; j < n; j++) w += A[i * n + j] * l[j], scale += fabs(A[i * n + j] * l[j]);
+    double lo = bound(p, l, i, 0), hi = bound(p, l, i, 1), tol = 1e-7 * (1 + fabs(l[i]));
+    int bd = p->r[i].lo > -INFINITY || p->r[i].hi < INFINITY;
+    *bounded_rows += bd;
+    double e = 0;
+    if (l[i] < lo - tol || l[i] > hi + tol) e = 1; /* outside its bounds */
+    else if (hi - lo <= tol) e = 0; /* held at a point (friction without a push): any w */
+    else if (fabs(l[i] - lo) <= tol && lo > -INFINITY) e = w < 0 ? -w / scale : 0, *at_bound += bd;
+    else if (fabs(l[i] - hi) <= tol && hi < INFINITY) e = w > 0 ? w / scale : 0, *at_bound += bd;
+    else e = fabs(w) / scale;
+    if (e > worst) worst = e;
+  }
+  return worst;
 }
 
 int main(void) {
@@ -213,20 +244,7 @@ int main(void) {
       continue;
     }
     int n = p.n;
-    for (int i = 0; i < n; i++) {
-      double w = -b[i], scale = fabs(b[i]);
-      for (int j = 0; j < n; j++) w += A[i * n + j] * l[j], scale += fabs(A[i * n + j] * l[j]);
-      double lo = bound(&p, l, i, 0), hi = bound(&p, l, i, 1), tol = 1e-7 * (1 + fabs(l[i]));
-      int bd = p.r[i].lo > -INFINITY || p.r[i].hi < INFINITY;
-      bounded_rows += bd;
-      double e = 0;
-      if (l[i] < lo - tol || l[i] > hi + tol) e = 1; /* outside its bounds */
-      else if (hi - lo <= tol) e = 0; /* held at a point (friction without a push): any w */
-      else if (fabs(l[i] - lo) <= tol && lo > -INFINITY) e = w < 0 ? -w / scale : 0, at_bound += bd;
-      else if (fabs(l[i] - hi) <= tol && hi < INFINITY) e = w > 0 ? w / scale : 0, at_bound += bd;
-      else e = fabs(w) / scale;
-      if (e > worst_c) worst_c = e;
-    }
+    worst_c = fmax(worst_c, compl_error(&p, A, b, l, &bounded_rows, &at_bound));
     if (kind != 1) continue;
     /* projected Gauss-Seidel from zero, to convergence */
     for (int i = 0; i < n; i++) ref[i] = 0;
@@ -275,5 +293,45 @@ int main(void) {
   p.r[0].body[1] = 2; /* grandparent: not an edge */
   ENSURE(solve(&p, l) == -1);
   printf("3. a cycle and a row across two edges are refused\n");
+
+  /* 4. warm starts */
+  static int hold[NR];
+  static double l2[NR];
+  int warm = 0, warm_guessed = 0, wrong = 0, wrong_refused = 0, ignored = 0;
+  double worst_warm = 0, worst_same = 0, worst_wrong = 0;
+  for (int trial = 0; trial < 400; trial++) {
+    int kind = 1 + trial % 2;
+    make(&p, 1 + trial % NB, 6 + (int)(urand() * 60), kind);
+    dense(&p, A, b);
+    ENSURE(solve_hold(&p, l, hold) == 0);
+    if (frozen_last) continue;
+    for (int i = 0; i < p.n; i++) p.r[i].hold = hold[i], p.r[i].guess = l[i];
+    ENSURE(solve(&p, l2) == 0);
+    warm += guess_last >= 0;
+    warm_guessed += guess_last == 1;
+    worst_warm = fmax(worst_warm, compl_error(&p, A, b, l2, &ignored, &ignored));
+    if (kind == 1) /* unique: the same answer */
+      for (int i = 0; i < p.n; i++) worst_same = fmax(worst_same, fabs(l2[i] - l[i]) / (1 + fabs(l[i])));
+    /* random holds: mostly wrong */
+    for (int i = 0; i < p.n; i++) p.r[i].hold = (int)(urand() * 3), p.r[i].guess = 0;
+    ENSURE(solve(&p, l2) == 0);
+    if (frozen_last) continue;
+    wrong += guess_last >= 0;
+    wrong_refused += guess_last == 0;
+    worst_wrong = fmax(worst_wrong, compl_error(&p, A, b, l2, &ignored, &ignored));
+  }
+  printf("4. %d warm starts with a guess: %d took it, worst complementarity error %.2g, box bounds %.2g "
+         "from the first solve; %d random starts with a guess: %d refused, worst complementarity "
+         "error %.2g\n",
+         warm, warm_guessed, worst_warm, worst_same, wrong, wrong_refused, worst_wrong);
+  /* the problems whose bounded rows all end at nonzero bounds have nothing to guess */
+  ENSURE(warm >= 100);
+  /* a free row that ended within the tolerance of its bound may land just beyond it in the
+   * second solve's rounding; beyond a tenth the guess would be broken */
+  ENSURE(warm_guessed >= warm * 9 / 10);
+  ENSURE(worst_warm < 1e-7);
+  ENSURE(worst_same < 1e-6);
+  ENSURE(wrong_refused > wrong / 2);
+  ENSURE(worst_wrong < 1e-7);
   return ENSURE_DONE();
 }
