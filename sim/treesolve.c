@@ -38,7 +38,9 @@ struct SimTree {
   double *jm;                 /* per row and slot: M^-1 J^T (6) */
   double *rhs;                /* per row: b */
   int *inc_start, *inc;       /* per body: incident rows (row * 2 + slot) */
-  int *gather;                /* one body's unbounded rows in the unbounded order */
+  int *uinc_start, *uinc;     /* per body: incident unbounded rows, in the unbounded order */
+  double (*gj)[6], (*gm)[6];  /* their J and M^-1 J^T, side by side */
+  int *run_g, *run_x;         /* their runs of one group: group, first place (and the end) */
   double *z, *aub, *x, *s, *rb, *lb, *work, *sff; /* the bounded rows' problem */
   int *state, *fset;
   int *lo_pos;                /* per body: the first place of its subtree in the walk */
@@ -70,7 +72,12 @@ void sim_tree_free(SimTree *t) {
   free(t->rhs);
   free(t->inc_start);
   free(t->inc);
-  free(t->gather);
+  free(t->uinc_start);
+  free(t->uinc);
+  free(t->gj);
+  free(t->gm);
+  free(t->run_g);
+  free(t->run_x);
   free(t->z);
   free(t->aub);
   free(t->x);
@@ -178,7 +185,12 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
   t->rhs = zalloc(R, sizeof(double));
   t->inc_start = zalloc((size_t)nbody + 1, sizeof(int));
   t->inc = zalloc(2 * R, sizeof(int));
-  t->gather = zalloc(2 * R, sizeof(int));
+  t->uinc_start = zalloc((size_t)nbody + 1, sizeof(int));
+  t->uinc = zalloc(2 * R, sizeof(int));
+  t->gj = zalloc(R, sizeof *t->gj);
+  t->gm = zalloc(R, sizeof *t->gm);
+  t->run_g = zalloc(R + 1, sizeof(int));
+  t->run_x = zalloc(R + 1, sizeof(int));
   t->z = zalloc(R, sizeof(double));
   t->aub = zalloc(R * B, sizeof(double));
   t->x = zalloc(R * B, sizeof(double));
@@ -196,7 +208,8 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
   t->guess = zalloc(R, 1);
   t->force = zalloc((size_t)nbody * 6, sizeof(double));
   if (!t->gsize || !t->goff || !t->gfill || !t->row_group || !t->row_at || !t->u_row ||
-      !t->b_row || !t->blk || !t->arena || !t->jm || !t->rhs || !t->inc_start || !t->inc || !t->gather ||
+      !t->b_row || !t->blk || !t->arena || !t->jm || !t->rhs || !t->inc_start || !t->inc || !t->uinc_start || !t->uinc ||
+      !t->gj || !t->gm || !t->run_g || !t->run_x ||
       !t->z || !t->aub || !t->x || !t->s || !t->rb || !t->lb || !t->work || !t->sff ||
       !t->state || !t->fset || !t->col0 || !t->col1 || !t->bkey || !t->bsorted || !t->guess || !t->force)
     goto fail;
@@ -225,6 +238,42 @@ static double dot6(const double *a, const double *b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5];
 }
 
+/* a . b over n terms, added from the first as a loop adds them; written out for the block
+ * sizes of hinges and contacts (up to 6) */
+static inline double dot_n(const double *a, const double *b, int n) {
+  switch (n) {
+  case 0: return 0;
+  case 1: return a[0] * b[0];
+  case 2: return a[0] * b[0] + a[1] * b[1];
+  case 3: return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  case 4: return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+  case 5: return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4];
+  case 6: return dot6(a, b);
+  default: {
+    double s = 0;
+    for (int c = 0; c < n; c++) s += a[c] * b[c];
+    return s;
+  }
+  }
+}
+
+/* s - a . b over n terms, taken off one by one from the first as a loop takes them (written
+ * out up to 6) */
+static inline double sub_dot_n(double s, const double *a, const double *b, int n) {
+  switch (n) {
+  case 0: return s;
+  case 1: return s - a[0] * b[0];
+  case 2: return s - a[0] * b[0] - a[1] * b[1];
+  case 3: return s - a[0] * b[0] - a[1] * b[1] - a[2] * b[2];
+  case 4: return s - a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
+  case 5: return s - a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3] - a[4] * b[4];
+  case 6: return s - a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3] - a[4] * b[4] - a[5] * b[5];
+  default:
+    for (int c = 0; c < n; c++) s -= a[c] * b[c];
+    return s;
+  }
+}
+
 static int is_bounded(const SimTreeRow *r) {
   return r->findex >= 0 || r->lo > -INFINITY || r->hi < INFINITY;
 }
@@ -233,15 +282,12 @@ static int is_bounded(const SimTreeRow *r) {
  * -1 when it is not positive definite */
 static int chol(double *a, int n, int lda) {
   for (int j = 0; j < n; j++) {
-    double d = a[j * lda + j];
-    for (int k = 0; k < j; k++) d -= a[j * lda + k] * a[j * lda + k];
+    double d = sub_dot_n(a[j * lda + j], a + j * lda, a + j * lda, j);
     if (!(d > 0)) return -1;
     d = sqrt(d);
     a[j * lda + j] = d;
     for (int i = j + 1; i < n; i++) {
-      double s = a[i * lda + j];
-      for (int k = 0; k < j; k++) s -= a[i * lda + k] * a[j * lda + k];
-      a[i * lda + j] = s / d;
+      a[i * lda + j] = sub_dot_n(a[i * lda + j], a + i * lda, a + j * lda, j) / d;
     }
   }
   return 0;
@@ -312,25 +358,46 @@ static void tree_forward(SimTree *t, double *y, int ncol, int ranged) {
   }
 }
 
-/* y <- L^-T y */
-static void tree_backward(SimTree *t, double *y, int ncol) {
-  for (int g = t->ng - 1; g >= 0; g--) {
+/* y <- L^-1 y for one column (tree_forward's operations in its order) */
+static void tree_forward1(SimTree *t, double *y) {
+  for (int g = 0; g < t->ng; g++) {
     int m = t->gsize[g];
     if (!m) continue;
-    double *yg = y + (size_t)t->goff[g] * ncol;
+    double *yg = y + t->goff[g];
+    const double *d = block(t, g, g);
+    for (int i = 0; i < m; i++) yg[i] = sub_dot_n(yg[i], d + i * m, yg, i) / d[i * m + i];
     const int *nb = t->nbr + (size_t)g * t->nbr_stride;
     for (int q = 0; q < t->nnb[g]; q++) {
       int k = nb[q], mk = t->gsize[k];
       if (!mk) continue;
       const double *lkg = block(t, k, g);
-      const double *yk = y + (size_t)t->goff[k] * ncol;
-      for (int i = 0; i < mk; i++)
-        for (int j = 0; j < m; j++) {
-          double l = lkg[i * m + j];
-          for (int c = 0; c < ncol; c++) yg[(size_t)j * ncol + c] -= l * yk[(size_t)i * ncol + c];
-        }
+      double *yk = y + t->goff[k];
+      for (int i = 0; i < mk; i++) yk[i] = sub_dot_n(yk[i], lkg + i * m, yg, m);
     }
-    ltsolve(block(t, g, g), m, m, yg, ncol);
+  }
+}
+
+/* y <- L^-T y for one column */
+static void tree_backward(SimTree *t, double *y) {
+  for (int g = t->ng - 1; g >= 0; g--) {
+    int m = t->gsize[g];
+    if (!m) continue;
+    double *yg = y + t->goff[g];
+    const int *nb = t->nbr + (size_t)g * t->nbr_stride;
+    for (int q = 0; q < t->nnb[g]; q++) {
+      int k = nb[q], mk = t->gsize[k];
+      if (!mk) continue;
+      const double *lkg = block(t, k, g);
+      const double *yk = y + t->goff[k];
+      for (int i = 0; i < mk; i++)
+        for (int j = 0; j < m; j++) yg[j] -= lkg[i * m + j] * yk[i];
+    }
+    const double *d = block(t, g, g);
+    for (int i = m - 1; i >= 0; i--) {
+      double v = yg[i];
+      for (int k = i + 1; k < m; k++) v -= d[k * m + i] * yg[k];
+      yg[i] = v / d[i * m + i];
+    }
   }
 }
 
@@ -537,13 +604,14 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
     }
     t->rhs[i] = b;
   }
-  /* incidence: the rows at each body */
-  memset(t->inc_start, 0, (size_t)(nb + 1) * sizeof(int));
-  for (int i = 0; i < nrow; i++)
-    for (int s = 0; s < 2; s++)
-      if (rows[i].body[s] >= 0 && t->row_group[i] != ROW_LEFT_OUT) t->inc_start[rows[i].body[s] + 1]++;
-  for (int b = 0; b < nb; b++) t->inc_start[b + 1] += t->inc_start[b];
-  {
+  /* incidence: the rows at each body (row * 2 + slot), all of them in row order for the bounded
+   * rows' products, and the unbounded ones in the unbounded order */
+  if (t->nbnd) {
+    memset(t->inc_start, 0, (size_t)(nb + 1) * sizeof(int));
+    for (int i = 0; i < nrow; i++)
+      for (int s = 0; s < 2; s++)
+        if (rows[i].body[s] >= 0 && t->row_group[i] != ROW_LEFT_OUT) t->inc_start[rows[i].body[s] + 1]++;
+    for (int b = 0; b < nb; b++) t->inc_start[b + 1] += t->inc_start[b];
     int *fill = t->gfill; /* reused: per body fill count (nb <= ng) */
     memset(fill, 0, (size_t)nb * sizeof(int));
     for (int i = 0; i < nrow; i++)
@@ -552,31 +620,45 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
         if (bd >= 0 && t->row_group[i] != ROW_LEFT_OUT) t->inc[t->inc_start[bd] + fill[bd]++] = 2 * i + s;
       }
   }
-  /* A_UU: per body, every pair of its unbounded rows, taken in the unbounded order (the
-   * incidence list is in row order, and a body's unbounded rows come group by group) */
+  memset(t->uinc_start, 0, (size_t)(nb + 1) * sizeof(int));
+  for (int u = 0; u < t->nu; u++)
+    for (int s = 0; s < 2; s++)
+      if (rows[t->u_row[u]].body[s] >= 0) t->uinc_start[rows[t->u_row[u]].body[s] + 1]++;
+  for (int b = 0; b < nb; b++) t->uinc_start[b + 1] += t->uinc_start[b];
+  {
+    int *fill = t->gfill;
+    memset(fill, 0, (size_t)nb * sizeof(int));
+    for (int u = 0; u < t->nu; u++)
+      for (int s = 0; s < 2; s++) {
+        int i = t->u_row[u], bd = rows[i].body[s];
+        if (bd >= 0) t->uinc[t->uinc_start[bd] + fill[bd]++] = 2 * i + s;
+      }
+  }
+  /* A_UU: per body, every pair of its unbounded rows. A group's rows all meet the bodies of
+   * its group (an edge's both, a body's world rows that body), so a body's rows come in runs
+   * of whole groups, and each pair of runs is one block */
   for (int bd = 0; bd < nb; bd++) {
-    int k = 0, *ux = t->gather;
-    for (int x = t->inc_start[bd]; x < t->inc_start[bd + 1]; x++) {
-      int i = t->inc[x] >> 1;
-      if (t->row_group[i] < 0) continue;
-      /* insertion by place in the unbounded order */
-      int at = k++, key = t->row_at[i];
-      while (at > 0 && t->row_at[ux[at - 1] >> 1] > key) ux[at] = ux[at - 1], at--;
-      ux[at] = t->inc[x];
-    }
+    const int *ux = t->uinc + t->uinc_start[bd];
+    int k = t->uinc_start[bd + 1] - t->uinc_start[bd];
+    int nrun = 0;
     for (int x = 0; x < k; x++) {
-      int i = ux[x] >> 1, gi = t->row_group[i], ri = t->row_at[i] - t->goff[gi];
-      const double *jmi = t->jm + (size_t)i * 12 + 6 * (ux[x] & 1);
-      for (int y = 0; y <= x;) {
-        /* the run of rows of one group: one block row */
-        int j0 = ux[y] >> 1, gj = t->row_group[j0], mj = t->gsize[gj];
-        double *dst = block(t, gi, gj) + ri * mj - t->goff[gj];
-        for (; y <= x && t->row_group[ux[y] >> 1] == gj; y++) {
-          int j = ux[y] >> 1;
-          dst[t->row_at[j]] += dot6(jmi, rows[j].J[ux[y] & 1]);
+      int i = ux[x] >> 1, s = ux[x] & 1, g = t->row_group[i];
+      memcpy(t->gj[x], rows[i].J[s], sizeof t->gj[x]);
+      memcpy(t->gm[x], t->jm + (size_t)i * 12 + 6 * s, sizeof t->gm[x]);
+      if (!nrun || t->run_g[nrun - 1] != g) t->run_g[nrun] = g, t->run_x[nrun++] = x;
+    }
+    t->run_x[nrun] = k;
+    for (int a = 0; a < nrun; a++)
+      for (int b = 0; b <= a; b++) {
+        int x0 = t->run_x[a], x1 = t->run_x[a + 1], y0 = t->run_x[b], y1 = t->run_x[b + 1];
+        int mj = y1 - y0; /* the whole group: its size */
+        double *dst = block(t, t->run_g[a], t->run_g[b]);
+        for (int x = x0; x < x1; x++) {
+          double *d = dst + (size_t)(x - x0) * mj - y0;
+          const double *m = t->gm[x];
+          for (int y = y0, ye = a == b ? x + 1 : y1; y < ye; y++) d[y] += dot6(m, t->gj[y]);
         }
       }
-    }
   }
   for (int i = 0; i < nrow; i++) {
     int g = t->row_group[i];
@@ -597,9 +679,7 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
       double *a = block(t, k, g);
       for (int i = 0; i < mk; i++) /* L_kg = A_kg L_gg^-T, row by row */
         for (int j = 0; j < m; j++) {
-          double s = a[i * m + j];
-          for (int c = 0; c < j; c++) s -= a[i * m + c] * d[j * m + c];
-          a[i * m + j] = s / d[j * m + j];
+          a[i * m + j] = sub_dot_n(a[i * m + j], a + i * m, d + j * m, j) / d[j * m + j];
         }
     }
     for (int q = 0; q < t->nnb[g]; q++) {
@@ -612,18 +692,14 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
         const double *ll = block(t, l, g);
         double *akl = block(t, k, l);
         for (int i = 0; i < mk; i++)
-          for (int j = 0; j < ml; j++) {
-            if (k == l && j > i) break;
-            double s = 0;
-            for (int c = 0; c < m; c++) s += lk[i * m + c] * ll[j * m + c];
-            akl[i * ml + j] -= s;
-          }
+          for (int j = 0, je = k == l ? i + 1 : ml; j < je; j++)
+            akl[i * ml + j] -= dot_n(lk + i * m, ll + j * m, m);
       }
     }
   }
   /* y = L^-1 b_U; with no bounded rows the unbounded ones are L^-T y */
   for (int u = 0; u < t->nu; u++) t->z[u] = t->rhs[t->u_row[u]];
-  tree_forward(t, t->z, 1, 0);
+  tree_forward1(t, t->z);
   int n = t->nbnd;
   t->last_passes = 0;
   if (n) {
@@ -671,9 +747,9 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
       for (int p = 0; p < n; p++) v -= au[p] * t->lb[p];
       t->z[u] = v;
     }
-    tree_forward(t, t->z, 1, 0);
+    tree_forward1(t, t->z);
   }
-  tree_backward(t, t->z, 1);
+  tree_backward(t, t->z);
   for (int i = 0; i < nrow; i++)
     lambda[i] = t->row_group[i] >= 0 ? t->z[t->row_at[i]]
                 : t->row_group[i] == ROW_LEFT_OUT ? 0.0 : t->lb[t->row_at[i]];
