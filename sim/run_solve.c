@@ -303,6 +303,8 @@ int sim_run_tree_step(SimRun *run, double h) {
   dVector3 g;
   dWorldGetGravity(run->world, g);
   double inv_I[SIM_MAX_BODIES][9], vh[SIM_MAX_BODIES][6];
+  double fu[SIM_MAX_BODIES][3], tu[SIM_MAX_BODIES][3], tau0[SIM_MAX_BODIES][3]; /* forces as
+   * applied, and the gyroscopic torque [N, N m] */
   for (int s = 0; s < run->nsolid; s++) {
     dBodyID b = run->solid[s];
     const dReal *R = dBodyGetRotation(b), *v = dBodyGetLinearVel(b), *w = dBodyGetAngularVel(b);
@@ -318,7 +320,10 @@ int sim_run_tree_step(SimRun *run, double h) {
         iI[3 * i + j] = R[4 * i] * tmp[j] + R[4 * i + 1] * tmp[3 + j] + R[4 * i + 2] * tmp[6 + j];
     double f[3], t[3];
     double m = 1.0 / run->tree_inv_m[s];
-    for (int q = 0; q < 3; q++) f[q] = F[q] + (dBodyGetGravityMode(b) ? m * g[q] : 0), t[q] = T[q];
+    for (int q = 0; q < 3; q++) {
+      f[q] = F[q] + (dBodyGetGravityMode(b) ? m * g[q] : 0), t[q] = T[q];
+      fu[s][q] = F[q], tu[s][q] = T[q], tau0[s][q] = 0;
+    }
     if (dBodyGetGyroscopicMode(b)) {
       dMass ms;
       dBodyGetMass(b, &ms);
@@ -340,7 +345,10 @@ int sim_run_tree_step(SimRun *run, double h) {
           for (int j = 0; j < 3; j++)
             M[3 * i + j] = I[3 * i] * itInv[j] + I[3 * i + 1] * itInv[3 + j] + I[3 * i + 2] * itInv[6 + j];
         M[0] -= 1, M[4] -= 1, M[8] -= 1;
-        for (int i = 0; i < 3; i++) t[i] += M[3 * i] * L[0] + M[3 * i + 1] * L[1] + M[3 * i + 2] * L[2];
+        for (int i = 0; i < 3; i++) {
+          tau0[s][i] = M[3 * i] * L[0] + M[3 * i + 1] * L[1] + M[3 * i + 2] * L[2];
+          t[i] += tau0[s][i];
+        }
       }
     }
     double im = run->tree_inv_m[s];
@@ -404,12 +412,34 @@ int sim_run_tree_step(SimRun *run, double h) {
       else add_fb(&run->contact_row_fb[who][run->tree_owner[i][2]], s, r->J[s], l);
     }
   }
-  for (int s = 0; s < run->nsolid; s++) {
-    dBodyAddForce(run->solid[s], F[s][0], F[s][1], F[s][2]);
-    dBodyAddTorque(run->solid[s], F[s][3], F[s][4], F[s][5]);
-  }
   for (int w = 0; w < rv->nwheel; w++)
     if (run->wjoint[w]) dJointDisable(run->wjoint[w]);
-  dWorldStep(run->world, h); /* every joint disabled: ODE integrates the solids */
+  /* the solids' step as dWorldStep takes it for a body without joints (its island stepper, and
+   * its body step without finite rotation, speed cap or damping, which runs leave off), in its
+   * order of operations: the forces as accumulated, then gravity and the gyroscopic torque */
+  for (int s = 0; s < run->nsolid; s++) {
+    dBodyID b = run->solid[s];
+    const dReal *v = dBodyGetLinearVel(b), *w = dBodyGetAngularVel(b), *p = dBodyGetPosition(b);
+    const double *iI = inv_I[s];
+    double f[3], acc[3], lv[3], im = run->tree_inv_m[s], m = 1.0 / im;
+    dVector3 av = {0, 0, 0, 0};
+    for (int q = 0; q < 3; q++) {
+      f[q] = fu[s][q] + F[s][q];
+      if (dBodyGetGravityMode(b)) f[q] += m * g[q];
+      acc[q] = (tu[s][q] + F[s][3 + q] + tau0[s][q]) * h;
+      lv[q] = v[q] + f[q] * (h * im);
+    }
+    for (int q = 0; q < 3; q++) av[q] = w[q] + (iI[3 * q] * acc[0] + iI[3 * q + 1] * acc[1] + iI[3 * q + 2] * acc[2]);
+    dQuaternion q0, dq, q1;
+    memcpy(q0, dBodyGetQuaternion(b), sizeof q0);
+    dDQfromW(dq, av, q0);
+    for (int k = 0; k < 4; k++) q1[k] = q0[k] + h * dq[k];
+    dBodySetPosition(b, p[0] + h * lv[0], p[1] + h * lv[1], p[2] + h * lv[2]);
+    dBodySetQuaternion(b, q1); /* normalised, as the body step does */
+    dBodySetLinearVel(b, lv[0], lv[1], lv[2]);
+    dBodySetAngularVel(b, av[0], av[1], av[2]);
+    dBodySetForce(b, 0, 0, 0);
+    dBodySetTorque(b, 0, 0, 0);
+  }
   return 0;
 }
