@@ -2,8 +2,8 @@
  * the ones ODE's dWorldStep builds from the hinges (their motors and stops) and the step's
  * rigid contacts, the same Jacobians, right-hand sides, CFM and bounds; the solve that ODE does
  * densely (factoring every row, then adding each bounded one to the factorization) takes time
- * linear in the solids here. The constraint forces go on the solids and ODE integrates them
- * with every joint disabled, as it integrates its own. A rover whose solids are not a tree
+ * linear in the solids here. The constraint forces go on the solids, which are then integrated
+ * as dWorldStep integrates a body without joints. A rover whose solids are not a tree
  * of hinges (ball or fixed joints, a loop) keeps dWorldStep; so does a step the tree declines
  * (soft-soil contacts, a powered stop, more rows than it holds), with its joints enabled. */
 #include <math.h>
