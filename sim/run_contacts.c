@@ -400,22 +400,15 @@ static void rigid_wheel_contacts(SimRun *run, int b, int w) {
 
 /* 1 when a box is clear above every node of the grid under it (and one cell around): ODE's
  * heightfield collider finds no contact there, at a fraction of its cost (it walks the cells
- * under the box and builds their triangles). Heights are read as they are now. */
+ * under the box and builds their triangles). Heights are read as they are now: first the
+ * bound of the tiles under the box, then, when the box is not clear of that, the nodes. */
 #define CLEAR_MARGIN_M 0.01
 static int clear_of_grid(const TerraHeightfield *hf, const dReal aabb[6]) {
   int i0 = (int)floor((aabb[0] - hf->x0) / hf->cell_m) - 1, i1 = (int)ceil((aabb[1] - hf->x0) / hf->cell_m) + 1;
   int j0 = (int)floor((aabb[2] - hf->y0) / hf->cell_m) - 1, j1 = (int)ceil((aabb[3] - hf->y0) / hf->cell_m) + 1;
-  if (i0 < 0) i0 = 0;
-  if (j0 < 0) j0 = 0;
-  if (i1 > hf->nx - 1) i1 = hf->nx - 1;
-  if (j1 > hf->ny - 1) j1 = hf->ny - 1;
-  double top = -1e30;
-  for (int j = j0; j <= j1; j++)
-    for (int i = i0; i <= i1; i++) {
-      double h = hf->h[(size_t)j * hf->nx + i];
-      if (h > top) top = h; /* heights are finite: fmax's NaN rules are a call per node */
-    }
-  return aabb[4] > top + CLEAR_MARGIN_M; /* no nodes under the box: top stays -1e30 */
+  /* no nodes under the box: the tops are -1e30 */
+  if (aabb[4] > terra_hf_top_bound(hf, i0, i1, j0, j1) + CLEAR_MARGIN_M) return 1;
+  return aabb[4] > terra_hf_top(hf, i0, i1, j0, j1) + CLEAR_MARGIN_M;
 }
 
 void sim_run_collide(SimRun *run) {

@@ -117,6 +117,7 @@ void sim_run_build_ground(SimRun *run) {
     /* deformation moves heights within a wheel's radius or so of where they were */
     dGeomHeightfieldDataSetBounds(run->hf_data, lo - 1.0, hi + 1.0);
     run->hf_top = hi; /* rigid relief does not rise; soft soil rises by its deposits only */
+    terra_hf_track_tops(run->hf); /* out of memory: clear_of_grid reads every node instead */
     dGeomID geom = dCreateHeightfield(0, run->hf_data, 1);
     dMatrix3 R = {1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0};
     dGeomSetRotation(geom, R);

@@ -1,6 +1,7 @@
 /* heightfield.c - the deformable grid and its bilinear queries. */
 #include "heightfield.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -63,6 +64,7 @@ void terra_hf_free(TerraHeightfield *hf) {
   free(hf->zu);
   free(hf->pu);
   free(hf->soil);
+  free(hf->tile_top);
   free(hf);
 }
 
@@ -134,5 +136,55 @@ double terra_hf_volume(const TerraHeightfield *hf) {
 
 size_t terra_hf_bytes(const TerraHeightfield *hf) {
   size_t n = (size_t)hf->nx * (size_t)hf->ny;
-  return sizeof *hf + n * (5 * sizeof(float) + 1);
+  return sizeof *hf + n * (5 * sizeof(float) + 1) + (hf->tile_top ? (size_t)hf->tnx * hf->tny * sizeof(float) : 0);
+}
+
+/* the node box clamped to the grid; 0 when it holds no node */
+static int clamp_box(const TerraHeightfield *hf, int *i0, int *i1, int *j0, int *j1) {
+  if (*i0 < 0) *i0 = 0;
+  if (*j0 < 0) *j0 = 0;
+  if (*i1 > hf->nx - 1) *i1 = hf->nx - 1;
+  if (*j1 > hf->ny - 1) *j1 = hf->ny - 1;
+  return *i0 <= *i1 && *j0 <= *j1;
+}
+
+double terra_hf_top(const TerraHeightfield *hf, int i0, int i1, int j0, int j1) {
+  double top = -1e30;
+  if (!clamp_box(hf, &i0, &i1, &j0, &j1)) return top;
+  for (int j = j0; j <= j1; j++)
+    for (int i = i0; i <= i1; i++) {
+      double h = hf->h[(size_t)j * hf->nx + i];
+      if (h > top) top = h; /* heights are finite: fmax's NaN rules are a call per node */
+    }
+  return top;
+}
+
+double terra_hf_top_bound(const TerraHeightfield *hf, int i0, int i1, int j0, int j1) {
+  if (!hf->tile_top) return terra_hf_top(hf, i0, i1, j0, j1);
+  double top = -1e30;
+  if (!clamp_box(hf, &i0, &i1, &j0, &j1)) return top;
+  for (int tj = j0 / TERRA_HF_TILE; tj <= j1 / TERRA_HF_TILE; tj++)
+    for (int ti = i0 / TERRA_HF_TILE; ti <= i1 / TERRA_HF_TILE; ti++) {
+      double h = hf->tile_top[(size_t)tj * hf->tnx + ti];
+      if (h > top) top = h;
+    }
+  return top;
+}
+
+int terra_hf_track_tops(TerraHeightfield *hf) {
+  int tnx = (hf->nx + TERRA_HF_TILE - 1) / TERRA_HF_TILE, tny = (hf->ny + TERRA_HF_TILE - 1) / TERRA_HF_TILE;
+  float *t = malloc((size_t)tnx * tny * sizeof *t);
+  if (!t) return -1;
+  for (size_t k = 0; k < (size_t)tnx * tny; k++) t[k] = -FLT_MAX;
+  for (int j = 0; j < hf->ny; j++)
+    for (int i = 0; i < hf->nx; i++) {
+      float *tk = &t[(size_t)(j / TERRA_HF_TILE) * tnx + i / TERRA_HF_TILE];
+      float h = hf->h[(size_t)j * hf->nx + i];
+      if (h > *tk) *tk = h;
+    }
+  free(hf->tile_top);
+  hf->tile_top = t;
+  hf->tnx = tnx;
+  hf->tny = tny;
+  return 0;
 }

@@ -23,7 +23,13 @@ typedef struct TerraHeightfield {
   uint8_t *soil;       /* soil id (index into the run's soil table) */
   double lost_m3;      /* soil moved off the grid by deformation */
   double moved_m3;     /* soil displaced by deformation so far (lowered volume) */
+  float *tile_top;     /* per tile of TERRA_HF_TILE^2 nodes: the highest height its nodes have
+                        * had since terra_hf_track_tops (NULL: not kept) [m] */
+  int tnx, tny;        /* tiles along x and y */
 } TerraHeightfield;
+
+/* nodes along a side of a tile of the kept highest heights */
+#define TERRA_HF_TILE 8
 
 /* a grid of length_m x width_m centred on (cx, cy), sampled from `base`, every node of soil
  * `soil_id`. returns NULL with err on bad sizes (cell outside [0.002, 1] m, more than 2^27
@@ -49,6 +55,16 @@ long terra_hf_node(const TerraHeightfield *hf, double x, double y);
 int terra_hf_soil_at(const TerraHeightfield *hf, double x, double y, int outside);
 /* volume of soil above z = 0 over the grid, plus what was moved off it [m^3] */
 double terra_hf_volume(const TerraHeightfield *hf);
+/* the highest node height in the node box [i0, i1] x [j0, j1] (clamped to the grid; -1e30
+ * when it holds no node) [m] */
+double terra_hf_top(const TerraHeightfield *hf, int i0, int i1, int j0, int j1);
+/* an upper bound of it, from the tiles the box meets when their highest heights are kept
+ * (terra_hf_track_tops), otherwise terra_hf_top itself [m] */
+double terra_hf_top_bound(const TerraHeightfield *hf, int i0, int i1, int j0, int j1);
+/* keeps each tile's highest height from now on: deformation keeps it (a deposit raises it,
+ * a rut leaves it as a bound). Heights set by other means afterwards need another call.
+ * 0, or -1 out of memory (nothing kept) */
+int terra_hf_track_tops(TerraHeightfield *hf);
 /* bytes the grid holds */
 size_t terra_hf_bytes(const TerraHeightfield *hf);
 

@@ -81,6 +81,9 @@ add_test(NAME sim_contact_rows COMMAND test_contact_rows)
 roverlab_test(test_tree_solve sim/test_tree_solve.c)
 roverlab_test(test_treesolve sim/test_treesolve.c)
 add_test(NAME sim_treesolve COMMAND test_treesolve)
+roverlab_test(test_grid_tops sim/test_grid_tops.c)
+add_dependencies(test_grid_tops rigid bekker_wong bekker_closed)
+add_test(NAME sim_grid_tops COMMAND test_grid_tops)
 roverlab_test(test_wheel_modes sim/test_wheel_modes.c)
 add_test(NAME sim_wheel_modes COMMAND test_wheel_modes)
 roverlab_test(test_design_steps sim/test_design_steps.c)
@@ -126,11 +129,12 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/report/report.cmake)
 # white-box tests: they check the run's, the rover's and the soil set's internal state (ODE
 # bodies, wheel-contact states, the soil table) or set scenario fields no caller may (the grid
 # cell, the solver iterations, steps beyond the file's bound), so they see sim's private
-# headers; the other tests of sim use its public headers only
+# headers (test_grid_tops: the run's grid); the other tests of sim use its public headers only
 foreach(t test_interleave test_noalloc test_power test_rock test_scenarios
           test_soft_soil test_soil_load test_soil_soak test_statics test_step test_template
           test_tipover test_wheel_model test_convergence test_dt_sweep test_motor
-          test_contact_rows test_tree_solve test_treesolve test_design_steps test_wheel_modes)
+          test_contact_rows test_tree_solve test_treesolve test_design_steps test_wheel_modes
+          test_grid_tops)
   if(TARGET ${t})
     target_link_libraries(${t} PRIVATE roverlab_sim_internal)
   endif()
