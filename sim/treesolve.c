@@ -785,9 +785,10 @@ int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *i
   if (nrow > t->max_rows) return -1;
   /* the guess, from where the last solve left each bounded row: within its bounds, solved as
    * unbounded; held at a bound of no force, left out; otherwise pivoted. A friction row goes
-   * with its normal row when that is left out (its bounds are then zero), and otherwise is
-   * pivoted with it unless both are free (the pivoting moves a friction row's bounds with its
-   * normal row's force) */
+   * with its normal row when that is left out (its bounds are then zero); a pivoted friction
+   * row has its normal row pivoted too (the pivoting moves its bounds with that row's force),
+   * while a free one may sit beside a pivoted normal row (a wheel sliding sideways and rolling:
+   * the check takes its bounds from the normal row's end) */
   int nguess = 0;
   for (int i = 0; i < nrow; i++) {
     const SimTreeRow *r = &rows[i];
@@ -798,13 +799,12 @@ int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *i
     else if (r->findex < 0 && r->hold == 2 && r->hi == 0) g = GUESS_NONE_HI;
     t->guess[i] = (unsigned char)g;
   }
-  for (int pass = 0; pass < 2; pass++)
-    for (int i = 0; i < nrow; i++) {
-      int f = rows[i].findex;
-      if (f < 0 || f >= nrow) continue;
-      if (t->guess[f] >= GUESS_NONE_LO) t->guess[i] = GUESS_NONE_LO;
-      else if (t->guess[i] != GUESS_FREE || t->guess[f] != GUESS_FREE) t->guess[i] = t->guess[f] = GUESS_PIVOT;
-    }
+  for (int i = 0; i < nrow; i++) {
+    int f = rows[i].findex;
+    if (f < 0 || f >= nrow) continue;
+    if (t->guess[f] >= GUESS_NONE_LO) t->guess[i] = GUESS_NONE_LO;
+    else if (t->guess[i] == GUESS_PIVOT) t->guess[f] = GUESS_PIVOT;
+  }
   for (int i = 0; i < nrow; i++) nguess += is_bounded(&rows[i]) && t->guess[i] != GUESS_PIVOT;
   t->last_guess = -1;
   if (nguess) {
