@@ -238,9 +238,16 @@ static double dot6(const double *a, const double *b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5];
 }
 
+/* the short dot products, inlined where they are called (gcc and clang otherwise call them) */
+#if defined(__GNUC__)
+#define TREE_INLINE inline __attribute__((always_inline))
+#else
+#define TREE_INLINE inline
+#endif
+
 /* a . b over n terms, added from the first as a loop adds them; written out for the block
  * sizes of hinges and contacts (up to 6) */
-static inline double dot_n(const double *a, const double *b, int n) {
+static TREE_INLINE double dot_n(const double *a, const double *b, int n) {
   switch (n) {
   case 0: return 0;
   case 1: return a[0] * b[0];
@@ -259,7 +266,7 @@ static inline double dot_n(const double *a, const double *b, int n) {
 
 /* s - a . b over n terms, taken off one by one from the first as a loop takes them (written
  * out up to 6) */
-static inline double sub_dot_n(double s, const double *a, const double *b, int n) {
+static TREE_INLINE double sub_dot_n(double s, const double *a, const double *b, int n) {
   switch (n) {
   case 0: return s;
   case 1: return s - a[0] * b[0];
