@@ -330,13 +330,13 @@ static void ltsolve(const double *l, int n, int lda, double *y, int ncol) {
 
 static double *block(SimTree *t, int k, int g) { return t->blk[(size_t)k * t->ng + g]; }
 
-/* y <- L^-1 y (A_UU = L L^T), y: nu x ncol row-major in the unbounded order; ranged: only
- * columns col0[g] .. col1[g] - 1 in group g (the others are zero there) */
-static void tree_forward(SimTree *t, double *y, int ncol, int ranged) {
+/* y <- L^-1 y (A_UU = L L^T) for the bounded rows' columns, y: nu x ncol row-major in the
+ * unbounded order, only columns col0[g] .. col1[g] - 1 in group g (the others are zero there) */
+static void tree_forward_ranged(SimTree *t, double *y, int ncol) {
   for (int g = 0; g < t->ng; g++) {
     int m = t->gsize[g];
     if (!m) continue;
-    int c0 = ranged ? t->col0[g] : 0, c1 = ranged ? t->col1[g] : ncol;
+    int c0 = t->col0[g], c1 = t->col1[g];
     if (c0 >= c1) continue;
     double *yg = y + (size_t)t->goff[g] * ncol;
     const double *d = block(t, g, g);
@@ -365,7 +365,7 @@ static void tree_forward(SimTree *t, double *y, int ncol, int ranged) {
   }
 }
 
-/* y <- L^-1 y for one column (tree_forward's operations in its order) */
+/* y <- L^-1 y for one column */
 static void tree_forward1(SimTree *t, double *y) {
   for (int g = 0; g < t->ng; g++) {
     int m = t->gsize[g];
@@ -729,7 +729,7 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
       }
     for (int q = 0; q < n; q++) t->s[(size_t)q * n + q] += rows[t->b_row[q]].cfm * rh;
     memcpy(t->x, t->aub, (size_t)t->nu * n * sizeof(double));
-    tree_forward(t, t->x, n, 1);
+    tree_forward_ranged(t, t->x, n);
     for (int q = 0; q < n; q++) t->rb[q] = t->rhs[t->b_row[q]];
     for (int u = 0; u < t->nu; u++) { /* row u of Y is zero outside its group's columns */
       const double *yu = t->x + (size_t)u * n;
