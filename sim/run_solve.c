@@ -84,6 +84,11 @@ int sim_run_tree_init(SimRun *run) {
   }
   if (edges != nh) return 0;
   for (int s = 0; s < ns; s++) {
+    /* the tree step integrates the solids as ODE's body step does without these */
+    dBodyID b = run->solid[s];
+    if (dBodyGetFiniteRotationMode(b) || dBodyIsKinematic(b) || dBodyGetLinearDamping(b) != 0 ||
+        dBodyGetAngularDamping(b) != 0 || dBodyGetMaxAngularSpeed(b) < dInfinity)
+      return 0;
     dMass m;
     dBodyGetMass(run->solid[s], &m);
     run->tree_inv_m[s] = 1.0 / m.mass;
