@@ -171,6 +171,17 @@ double terra_hf_top_bound(const TerraHeightfield *hf, int i0, int i1, int j0, in
   return top;
 }
 
+/* the kept height of the tile holding node (i, j) */
+static float *tile_top_at(float *tops, int tnx, int i, int j) {
+  return &tops[(size_t)(j / TERRA_HF_TILE) * tnx + i / TERRA_HF_TILE];
+}
+
+void terra_hf_raised(TerraHeightfield *hf, long k) {
+  if (!hf->tile_top) return;
+  float *top = tile_top_at(hf->tile_top, hf->tnx, (int)(k % hf->nx), (int)(k / hf->nx));
+  if (hf->h[k] > *top) *top = hf->h[k];
+}
+
 int terra_hf_track_tops(TerraHeightfield *hf) {
   int tnx = (hf->nx + TERRA_HF_TILE - 1) / TERRA_HF_TILE, tny = (hf->ny + TERRA_HF_TILE - 1) / TERRA_HF_TILE;
   float *t = malloc((size_t)tnx * tny * sizeof *t);
@@ -178,7 +189,7 @@ int terra_hf_track_tops(TerraHeightfield *hf) {
   for (size_t k = 0; k < (size_t)tnx * tny; k++) t[k] = -FLT_MAX;
   for (int j = 0; j < hf->ny; j++)
     for (int i = 0; i < hf->nx; i++) {
-      float *tk = &t[(size_t)(j / TERRA_HF_TILE) * tnx + i / TERRA_HF_TILE];
+      float *tk = tile_top_at(t, tnx, i, j);
       float h = hf->h[(size_t)j * hf->nx + i];
       if (h > *tk) *tk = h;
     }

@@ -65,6 +65,8 @@ double terra_hf_top_bound(const TerraHeightfield *hf, int i0, int i1, int j0, in
  * a rut leaves it as a bound). Heights set by other means afterwards need another call.
  * 0, or -1 out of memory (nothing kept) */
 int terra_hf_track_tops(TerraHeightfield *hf);
+/* node k's height rose: its tile's kept height follows (nothing when none are kept) */
+void terra_hf_raised(TerraHeightfield *hf, long k);
 /* bytes the grid holds */
 size_t terra_hf_bytes(const TerraHeightfield *hf);
 

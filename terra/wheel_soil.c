@@ -524,10 +524,7 @@ static void deposit(TerraHeightfield *hf, double x, double y, double vol) {
   double dh = vol / (hf->cell_m * hf->cell_m);
   hf->h[k] += (float)dh;
   hf->dep[k] += (float)dh;
-  if (hf->tile_top) {
-    float *top = &hf->tile_top[(size_t)(k / hf->nx / TERRA_HF_TILE) * hf->tnx + (k % hf->nx) / TERRA_HF_TILE];
-    if (hf->h[k] > *top) *top = hf->h[k];
-  }
+  terra_hf_raised(hf, k);
 }
 
 void terra_wheel_deform(TerraHeightfield *hf, const TerraSoilTable *soils,
