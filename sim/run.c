@@ -175,7 +175,7 @@ static SimOutcome run_step(SimRun *run) {
   sim_run_motor_feedback(run);
   run->t += h;
   run->m.steps++;
-  if (run->hf) {
+  if (run->hf && run->grid_has_soft) {
     /* the ruts: each wheel presses the soil behind its lowest point */
     double t_soil = sim_run_now_s();
     for (int w = 0; w < rv->nwheel; w++)

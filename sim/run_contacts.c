@@ -451,5 +451,7 @@ void sim_run_collide(SimRun *run) {
       dSpaceCollide2(run->geom[b], (dGeomID)run->stone_space, &sh, stone_near);
     }
   }
-  if (run->hf) soil_contacts(run);
+  /* a grid of rigid soil only leaves terra nothing to do: its slices there are the rim
+   * contacts' (the wheels' terra outputs stay those of no soft contact) */
+  if (run->hf && run->grid_has_soft) soil_contacts(run);
 }

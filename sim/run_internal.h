@@ -71,6 +71,7 @@ typedef struct SimRun {
   double hf_top;                     /* its highest node at the start [m] */
   double rim_cs[SIM_RIM_SAMPLES][2]; /* a rigid wheel's sampled rim arc: cos, sin (run_contacts.c) */
   int grid_has_rigid;                /* some node of the grid is rigid ground */
+  int grid_has_soft;                 /* some node of the grid is soft soil: terra's wheels */
   /* stones: convex geoms in their own space (broad phase) */
   TerraStone *stones;
   int nstone;

@@ -61,6 +61,7 @@ int sim_run_build_soil(SimRun *run, char *err, size_t err_size) {
   }
   run->soils = ss;
   if (ss->table.e[0].model->flags & TERRA_MODEL_RIGID) run->grid_has_rigid = 1;
+  else run->grid_has_soft = 1;
   char herr[256];
   run->hf = terra_hf_create(&sc->ground, sc->terrain_centre[0], sc->terrain_centre[1],
                             sc->terrain_length_m, sc->terrain_width_m, sc->terrain_cell_m, 0,
@@ -72,6 +73,7 @@ int sim_run_build_soil(SimRun *run, char *err, size_t err_size) {
   for (int p = 0; p < sc->npatch; p++) {
     int id = ss->patch_soil[p];
     if (ss->table.e[id].model->flags & TERRA_MODEL_RIGID) run->grid_has_rigid = 1;
+    else run->grid_has_soft = 1;
     terra_hf_set_soil_rect(run->hf, sc->patch[p].x_m[0], sc->patch[p].x_m[1], sc->patch[p].y_m[0],
                            sc->patch[p].y_m[1], (uint8_t)id);
   }
