@@ -37,13 +37,17 @@ static double cross2(const double o[2], const double a[2], const double b[2]) {
   return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
 }
 
-static double dist2(const double a[2], const double b[2]) {
-  return hypot(a[0] - b[0], a[1] - b[1]);
+/* squared distance [m^2]: the tests below compare squares (hypot's care for overflow and
+ * its cost are not needed at a rover's scale) */
+static double dist_sq(const double a[2], const double b[2]) {
+  double dx = a[0] - b[0], dy = a[1] - b[1];
+  return dx * dx + dy * dy;
 }
 
 /* true when o -> a -> b is not a strict left turn: a lies within STAB_TOL of line o-b or right of it */
 static int not_left(const double o[2], const double a[2], const double b[2]) {
-  return cross2(o, a, b) <= STAB_TOL * dist2(o, b);
+  double c = cross2(o, a, b);
+  return c <= 0 || c * c <= STAB_TOL * STAB_TOL * dist_sq(o, b);
 }
 
 /* lexicographic (x, then y) order for the monotone chain */
@@ -123,7 +127,7 @@ int sim_support_hull(const double (*pts)[3], int n, const double down[3], int *h
     changed = 0;
     for (int i = 0; i < c && !changed; i++) {
       int j = (i + 1) % c;
-      if (dist2(q[h[i]], q[h[j]]) <= STAB_TOL) {
+      if (dist_sq(q[h[i]], q[h[j]]) <= STAB_TOL * STAB_TOL) {
         for (int t = j; t < c - 1; t++) h[t] = h[t + 1];
         c--;
         changed = 1;
