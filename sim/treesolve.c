@@ -40,7 +40,10 @@ struct SimTree {
   int *inc_start, *inc;       /* per body: incident rows (row * 2 + slot) */
   int *uinc_start, *uinc;     /* per body: incident unbounded rows, in the unbounded order */
   double (*gj)[6], (*gm)[6];  /* their J and M^-1 J^T, side by side */
-  int *run_g, *run_x;         /* their runs of one group: group, first place (and the end) */
+  int *brun_start;            /* per body: its first run of one group among its unbounded rows */
+  int *run_g, *run_x, *run_end; /* per run: group, first place; per body: its rows' end */
+  unsigned long long *layout_key; /* per row: bodies, how it is solved, findex (solve_layout) */
+  int layout_rows;            /* rows of the layout in place; -1: none */
   double *z, *aub, *x, *s, *rb, *lb, *work, *sff; /* the bounded rows' problem */
   int *state, *fset;
   int *lo_pos;                /* per body: the first place of its subtree in the walk */
@@ -78,6 +81,9 @@ void sim_tree_free(SimTree *t) {
   free(t->gm);
   free(t->run_g);
   free(t->run_x);
+  free(t->run_end);
+  free(t->brun_start);
+  free(t->layout_key);
   free(t->z);
   free(t->aub);
   free(t->x);
@@ -189,8 +195,12 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
   t->uinc = zalloc(2 * R, sizeof(int));
   t->gj = zalloc(R, sizeof *t->gj);
   t->gm = zalloc(R, sizeof *t->gm);
-  t->run_g = zalloc(R + 1, sizeof(int));
-  t->run_x = zalloc(R + 1, sizeof(int));
+  t->run_g = zalloc(2 * R, sizeof(int));
+  t->run_x = zalloc(2 * R, sizeof(int));
+  t->run_end = zalloc((size_t)nbody, sizeof(int));
+  t->brun_start = zalloc((size_t)nbody + 1, sizeof(int));
+  t->layout_key = zalloc(R, sizeof *t->layout_key);
+  t->layout_rows = -1;
   t->z = zalloc(R, sizeof(double));
   t->aub = zalloc(R * B, sizeof(double));
   t->x = zalloc(R * B, sizeof(double));
@@ -209,7 +219,7 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
   t->force = zalloc((size_t)nbody * 6, sizeof(double));
   if (!t->gsize || !t->goff || !t->gfill || !t->row_group || !t->row_at || !t->u_row ||
       !t->b_row || !t->blk || !t->arena || !t->jm || !t->rhs || !t->inc_start || !t->inc || !t->uinc_start || !t->uinc ||
-      !t->gj || !t->gm || !t->run_g || !t->run_x ||
+      !t->gj || !t->gm || !t->run_g || !t->run_x || !t->run_end || !t->brun_start || !t->layout_key ||
       !t->z || !t->aub || !t->x || !t->s || !t->rb || !t->lb || !t->work || !t->sff ||
       !t->state || !t->fset || !t->col0 || !t->col1 || !t->bkey || !t->bsorted || !t->guess || !t->force)
     goto fail;
@@ -500,12 +510,13 @@ static int lcp(SimTree *t, const SimTreeRow *rows, int n, double *l) {
   return -2;
 }
 
-/* the problem, with the bounded rows as t->guess says (guess) or all pivoted */
-static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const double *inv_m,
-                       const double (*inv_I)[9], const double (*vh)[6], double h, double *lambda,
-                       int guess) {
+/* the solve's layout, from its rows' bodies and how each row is solved (guess: as t->guess
+ * says, else every bounded row pivoted): groups and places of the rows, the bounded rows'
+ * order and column runs, the blocks' places in the arena, each body's incident rows and their
+ * runs of one group. 0, or -1 when a row couples bodies that are not parent and child or the
+ * problem exceeds the capacity */
+static int solve_layout(SimTree *t, const SimTreeRow *rows, int nrow, int guess) {
   int ng = t->ng, nb = t->nb;
-  double rh = 1.0 / h;
   /* classify: a group for each unbounded row, the bounded ones apart */
   memset(t->gsize, 0, (size_t)ng * sizeof(int));
   t->nbnd = 0;
@@ -586,7 +597,6 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
     for (int q = 0; q < t->nnb[g]; q++) need += (size_t)t->gsize[nbr[q]] * m;
     if (t->arena_used + need > t->arena_cap) return -1;
     double *p = t->arena + t->arena_used;
-    memset(p, 0, need * sizeof(double));
     t->arena_used += need;
     t->blk[(size_t)g * ng + g] = p;
     p += (size_t)m * m;
@@ -595,21 +605,6 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
       t->blk[(size_t)k * ng + g] = t->gsize[k] ? p : NULL;
       p += (size_t)t->gsize[k] * m;
     }
-  }
-  /* M^-1 J^T per row and slot, and the right-hand side b = c / h - J (v / h + M^-1 f) */
-  for (int i = 0; i < nrow; i++) {
-    const SimTreeRow *r = &rows[i];
-    double b = r->c * rh;
-    for (int s = 0; s < 2; s++) {
-      int bd = r->body[s];
-      if (bd < 0) continue;
-      const double *J = r->J[s], *I = inv_I[bd];
-      double *jm = t->jm + (size_t)i * 12 + 6 * s;
-      for (int k = 0; k < 3; k++) jm[k] = inv_m[bd] * J[k];
-      for (int k = 0; k < 3; k++) jm[3 + k] = I[3 * k] * J[3] + I[3 * k + 1] * J[4] + I[3 * k + 2] * J[5];
-      b -= dot6(J, vh[bd]);
-    }
-    t->rhs[i] = b;
   }
   /* incidence: the rows at each body (row * 2 + slot), all of them in row order for the bounded
    * rows' products, and the unbounded ones in the unbounded order */
@@ -641,25 +636,80 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
         if (bd >= 0) t->uinc[t->uinc_start[bd] + fill[bd]++] = 2 * i + s;
       }
   }
-  /* A_UU: per body, every pair of its unbounded rows. A group's rows all meet the bodies of
-   * its group (an edge's both, a body's world rows that body), so a body's rows come in runs
-   * of whole groups, and each pair of runs is one block */
+  /* each body's unbounded rows come in runs of whole groups (a group's rows all meet the
+   * bodies of its group: an edge's both, a body's world rows that body) */
+  t->brun_start[0] = 0;
+  for (int bd = 0, nrun = 0; bd < nb; bd++) {
+    const int *ux = t->uinc + t->uinc_start[bd];
+    int k = t->uinc_start[bd + 1] - t->uinc_start[bd], first = nrun;
+    for (int x = 0; x < k; x++) {
+      int g = t->row_group[ux[x] >> 1];
+      if (nrun == first || t->run_g[nrun - 1] != g) t->run_g[nrun] = g, t->run_x[nrun++] = x;
+    }
+    t->run_end[bd] = k;
+    t->brun_start[bd + 1] = nrun;
+  }
+  return 0;
+}
+
+/* the problem, with the bounded rows as t->guess says (guess) or all pivoted. The layout is
+ * the last solve's when every row couples the same bodies and is solved the same way (the
+ * rows of a step are most often those of the step before, in the same order) */
+static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const double *inv_m,
+                       const double (*inv_I)[9], const double (*vh)[6], double h, double *lambda,
+                       int guess) {
+  int ng = t->ng, nb = t->nb;
+  double rh = 1.0 / h;
+  int same = t->layout_rows == nrow;
+  for (int i = 0; i < nrow; i++) {
+    const SimTreeRow *r = &rows[i];
+    int how = !is_bounded(r) ? GUESS_FREE : guess ? t->guess[i] : GUESS_PIVOT;
+    unsigned a1 = (unsigned)(r->body[0] + 1), b1 = (unsigned)(r->body[1] + 1);
+    unsigned f1 = (unsigned)(r->findex + 1);
+    if (a1 > (unsigned)nb || b1 > (unsigned)nb || f1 > (unsigned)nrow) same = 0; /* the layout refuses it */
+    unsigned long long key = (unsigned long long)a1 | (unsigned long long)b1 << 20 |
+                             (unsigned long long)how << 40 | (unsigned long long)f1 << 42;
+    if (t->layout_key[i] != key) same = 0, t->layout_key[i] = key;
+  }
+  if (!same) {
+    t->layout_rows = -1;
+    int rc = solve_layout(t, rows, nrow, guess);
+    if (rc) return rc;
+    t->layout_rows = nrow;
+  }
+  memset(t->arena, 0, t->arena_used * sizeof(double));
+  /* M^-1 J^T per row and slot, and the right-hand side b = c / h - J (v / h + M^-1 f) */
+  for (int i = 0; i < nrow; i++) {
+    const SimTreeRow *r = &rows[i];
+    double b = r->c * rh;
+    for (int s = 0; s < 2; s++) {
+      int bd = r->body[s];
+      if (bd < 0) continue;
+      const double *J = r->J[s], *I = inv_I[bd];
+      double *jm = t->jm + (size_t)i * 12 + 6 * s;
+      for (int k = 0; k < 3; k++) jm[k] = inv_m[bd] * J[k];
+      for (int k = 0; k < 3; k++) jm[3 + k] = I[3 * k] * J[3] + I[3 * k + 1] * J[4] + I[3 * k + 2] * J[5];
+      b -= dot6(J, vh[bd]);
+    }
+    t->rhs[i] = b;
+  }
+  /* A_UU: per body, every pair of its unbounded rows; each pair of its runs is one block */
   for (int bd = 0; bd < nb; bd++) {
     const int *ux = t->uinc + t->uinc_start[bd];
     int k = t->uinc_start[bd + 1] - t->uinc_start[bd];
-    int nrun = 0;
     for (int x = 0; x < k; x++) {
-      int i = ux[x] >> 1, s = ux[x] & 1, g = t->row_group[i];
+      int i = ux[x] >> 1, s = ux[x] & 1;
       memcpy(t->gj[x], rows[i].J[s], sizeof t->gj[x]);
       memcpy(t->gm[x], t->jm + (size_t)i * 12 + 6 * s, sizeof t->gm[x]);
-      if (!nrun || t->run_g[nrun - 1] != g) t->run_g[nrun] = g, t->run_x[nrun++] = x;
     }
-    t->run_x[nrun] = k;
+    const int *rg = t->run_g + t->brun_start[bd], *rx = t->run_x + t->brun_start[bd];
+    int nrun = t->brun_start[bd + 1] - t->brun_start[bd];
     for (int a = 0; a < nrun; a++)
       for (int b = 0; b <= a; b++) {
-        int x0 = t->run_x[a], x1 = t->run_x[a + 1], y0 = t->run_x[b], y1 = t->run_x[b + 1];
+        int x0 = rx[a], x1 = a + 1 < nrun ? rx[a + 1] : t->run_end[bd];
+        int y0 = rx[b], y1 = b + 1 < nrun ? rx[b + 1] : t->run_end[bd];
         int mj = y1 - y0; /* the whole group: its size */
-        double *dst = block(t, t->run_g[a], t->run_g[b]);
+        double *dst = block(t, rg[a], rg[b]);
         for (int x = x0; x < x1; x++) {
           double *d = dst + (size_t)(x - x0) * mj - y0;
           const double *m = t->gm[x];

@@ -10,7 +10,11 @@
  *  4. Warm starts: each bounded problem again, its rows started where the first solve left
  *     them (as a run starts each step's): the guess is taken, and the answer is the first's;
  *     started from random holds instead, wrong guesses are refused and the answer still meets
- *     the complementarity conditions. */
+ *     the complementarity conditions.
+ *  5. One tree over a sequence of problems, as a run's steps use it: a problem whose rows
+ *     couple the same bodies and are solved the same way as the last one's reuses the last
+ *     layout, and its answer is bit for bit that of a fresh tree; a problem of another layout
+ *     in between changes nothing. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -333,5 +337,53 @@ int main(void) {
   ENSURE(worst_same < 1e-6);
   ENSURE(wrong_refused > wrong / 2);
   ENSURE(worst_wrong < 1e-7);
+
+  /* 5. a tree solving one problem after another: the rows in their order, again (the step
+   * after: new numbers, each bounded row started where the last solve left it), then in
+   * another order twice, then in the first order again */
+  static Prob q;
+  static double l3[NR];
+  static int order_hold[2][NR];
+  int seq = 0, seq_same = 0;
+  const int pattern[5] = {0, 0, 1, 1, 0};
+  for (int trial = 0; trial < 200; trial++) {
+    int kind = trial % 3;
+    make(&p, 1 + trial % NB, 6 + (int)(urand() * 60), kind);
+    SimTree *t = sim_tree_create(p.nb, p.parent, NR);
+    ENSURE(t != NULL);
+    if (!t) continue;
+    memset(order_hold, 0, sizeof order_hold);
+    for (int round = 0; round < 5; round++) {
+      int swap = pattern[round] && p.n > 1 && p.r[0].findex < 0 && p.r[p.n - 1].findex < 0;
+      q = p;
+      for (int i = 0; i < q.n; i++) {
+        q.r[i].c = srand1();
+        if (q.r[i].lo == 0) q.r[i].c = 2 * fabs(q.r[i].c);
+        for (int k = 0; k < 6; k++) q.r[i].J[0][k] += 0.1 * srand1();
+      }
+      for (int bd = 0; bd < q.nb; bd++)
+        for (int k = 0; k < 6; k++) q.vh[bd][k] = 10 * srand1();
+      if (swap) { /* the last row first: the groups' rows in another order */
+        SimTreeRow r0 = q.r[0];
+        q.r[0] = q.r[q.n - 1];
+        q.r[q.n - 1] = r0;
+        for (int i = 0; i < q.n; i++) /* friction rows follow their push */
+          if (q.r[i].findex == 0) q.r[i].findex = q.n - 1;
+          else if (q.r[i].findex == q.n - 1) q.r[i].findex = 0;
+      }
+      for (int i = 0; i < q.n; i++) q.r[i].hold = order_hold[swap][i];
+      int rc = sim_tree_solve(t, q.r, q.n, q.inv_m, (const double(*)[9])q.inv_I,
+                              (const double(*)[6])q.vh, q.h, l3);
+      for (int i = 0; i < q.n; i++) order_hold[swap][i] = sim_tree_row_hold(t, i);
+      int rc_fresh = solve(&q, l2);
+      ENSURE(rc == rc_fresh);
+      seq++;
+      seq_same += rc == rc_fresh && memcmp(l3, l2, sizeof(double) * (size_t)q.n) == 0;
+    }
+    sim_tree_free(t);
+  }
+  printf("5. %d solves by one tree after another problem: %d bit for bit a fresh tree's\n", seq,
+         seq_same);
+  ENSURE(seq_same == seq);
   return ENSURE_DONE();
 }
