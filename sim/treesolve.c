@@ -39,7 +39,7 @@ struct SimTree {
   double *rhs;                /* per row: b */
   int *inc_start, *inc;       /* per body: incident rows (row * 2 + slot) */
   int *uinc_start, *uinc;     /* per body: incident unbounded rows, in the unbounded order */
-  double (*gj)[6], (*gm)[6];  /* their J and M^-1 J^T, side by side */
+  double (*gj)[6];            /* their J, side by side */
   int *brun_start;            /* per body: its first run of one group among its unbounded rows */
   int *run_g, *run_x, *run_end; /* per run: group, first place; per body: its rows' end */
   unsigned long long *layout_key; /* per row: bodies, how it is solved, findex (solve_layout) */
@@ -78,7 +78,6 @@ void sim_tree_free(SimTree *t) {
   free(t->uinc_start);
   free(t->uinc);
   free(t->gj);
-  free(t->gm);
   free(t->run_g);
   free(t->run_x);
   free(t->run_end);
@@ -194,7 +193,6 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
   t->uinc_start = zalloc((size_t)nbody + 1, sizeof(int));
   t->uinc = zalloc(2 * R, sizeof(int));
   t->gj = zalloc(R, sizeof *t->gj);
-  t->gm = zalloc(R, sizeof *t->gm);
   t->run_g = zalloc(2 * R, sizeof(int));
   t->run_x = zalloc(2 * R, sizeof(int));
   t->run_end = zalloc((size_t)nbody, sizeof(int));
@@ -219,7 +217,7 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
   t->force = zalloc((size_t)nbody * 6, sizeof(double));
   if (!t->gsize || !t->goff || !t->gfill || !t->row_group || !t->row_at || !t->u_row ||
       !t->b_row || !t->blk || !t->arena || !t->jm || !t->rhs || !t->inc_start || !t->inc || !t->uinc_start || !t->uinc ||
-      !t->gj || !t->gm || !t->run_g || !t->run_x || !t->run_end || !t->brun_start || !t->layout_key ||
+      !t->gj || !t->run_g || !t->run_x || !t->run_end || !t->brun_start || !t->layout_key ||
       !t->z || !t->aub || !t->x || !t->s || !t->rb || !t->lb || !t->work || !t->sff ||
       !t->state || !t->fset || !t->col0 || !t->col1 || !t->bkey || !t->bsorted || !t->guess || !t->force)
     goto fail;
@@ -697,11 +695,8 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
   for (int bd = 0; bd < nb; bd++) {
     const int *ux = t->uinc + t->uinc_start[bd];
     int k = t->uinc_start[bd + 1] - t->uinc_start[bd];
-    for (int x = 0; x < k; x++) {
-      int i = ux[x] >> 1, s = ux[x] & 1;
-      memcpy(t->gj[x], rows[i].J[s], sizeof t->gj[x]);
-      memcpy(t->gm[x], t->jm + (size_t)i * 12 + 6 * s, sizeof t->gm[x]);
-    }
+    for (int x = 0; x < k; x++) /* J side by side; M^-1 J^T is in row order */
+      memcpy(t->gj[x], rows[ux[x] >> 1].J[ux[x] & 1], sizeof t->gj[x]);
     const int *rg = t->run_g + t->brun_start[bd], *rx = t->run_x + t->brun_start[bd];
     int nrun = t->brun_start[bd + 1] - t->brun_start[bd];
     for (int a = 0; a < nrun; a++)
@@ -712,7 +707,7 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
         double *dst = block(t, rg[a], rg[b]);
         for (int x = x0; x < x1; x++) {
           double *d = dst + (size_t)(x - x0) * mj - y0;
-          const double *m = t->gm[x];
+          const double *m = t->jm + 6 * (size_t)ux[x];
           for (int y = y0, ye = a == b ? x + 1 : y1; y < ye; y++) d[y] += dot6(m, t->gj[y]);
         }
       }
