@@ -39,7 +39,7 @@ struct SimTree {
   double *rhs;                /* per row: b */
   int *inc_start, *inc;       /* per body: incident rows (row * 2 + slot) */
   int *uinc_start, *uinc;     /* per body: incident unbounded rows, in the unbounded order */
-  double (*gj)[6];            /* their J, side by side */
+  double *gjt;                /* their J, term by term (6 x rows) */
   int *brun_start;            /* per body: its first run of one group among its unbounded rows */
   int *run_g, *run_x, *run_end; /* per run: group, first place; per body: its rows' end */
   unsigned long long *layout_key; /* per row: bodies, how it is solved, findex (solve_layout) */
@@ -77,7 +77,7 @@ void sim_tree_free(SimTree *t) {
   free(t->inc);
   free(t->uinc_start);
   free(t->uinc);
-  free(t->gj);
+  free(t->gjt);
   free(t->run_g);
   free(t->run_x);
   free(t->run_end);
@@ -192,7 +192,7 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
   t->inc = zalloc(2 * R, sizeof(int));
   t->uinc_start = zalloc((size_t)nbody + 1, sizeof(int));
   t->uinc = zalloc(2 * R, sizeof(int));
-  t->gj = zalloc(R, sizeof *t->gj);
+  t->gjt = zalloc(6 * R, sizeof *t->gjt);
   t->run_g = zalloc(2 * R, sizeof(int));
   t->run_x = zalloc(2 * R, sizeof(int));
   t->run_end = zalloc((size_t)nbody, sizeof(int));
@@ -217,7 +217,7 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
   t->force = zalloc((size_t)nbody * 6, sizeof(double));
   if (!t->gsize || !t->goff || !t->gfill || !t->row_group || !t->row_at || !t->u_row ||
       !t->b_row || !t->blk || !t->arena || !t->jm || !t->rhs || !t->inc_start || !t->inc || !t->uinc_start || !t->uinc ||
-      !t->gj || !t->run_g || !t->run_x || !t->run_end || !t->brun_start || !t->layout_key ||
+      !t->gjt || !t->run_g || !t->run_x || !t->run_end || !t->brun_start || !t->layout_key ||
       !t->z || !t->aub || !t->x || !t->s || !t->rb || !t->lb || !t->work || !t->sff ||
       !t->state || !t->fset || !t->col0 || !t->col1 || !t->bkey || !t->bsorted || !t->guess || !t->force)
     goto fail;
@@ -287,6 +287,36 @@ static TREE_INLINE double sub_dot_n(double s, const double *a, const double *b, 
     for (int c = 0; c < n; c++) s -= a[c] * b[c];
     return s;
   }
+}
+
+/* d[y] += m . J_y for y in [y0, ye), J_y's six terms at jt[q * stride + y]: two y at once
+ * where the compiler has vectors (the same numbers: each lane adds the terms in dot6's order,
+ * and C11 keeps a * b + c two roundings) */
+#if defined(__GNUC__)
+typedef double tree_v2 __attribute__((vector_size(16)));
+#define TREE_V2 1
+#endif
+static TREE_INLINE void add_dots(double *d, const double *m, const double *jt, int stride, int y0,
+                                 int ye) {
+  int y = y0;
+  const double *j0 = jt, *j1 = j0 + stride, *j2 = j1 + stride, *j3 = j2 + stride,
+               *j4 = j3 + stride, *j5 = j4 + stride;
+  double m0 = m[0], m1 = m[1], m2 = m[2], m3 = m[3], m4 = m[4], m5 = m[5];
+#ifdef TREE_V2
+  for (; y + 2 <= ye; y += 2) {
+    tree_v2 a0, a1, a2, a3, a4, a5, dv;
+    memcpy(&a0, j0 + y, sizeof a0);
+    memcpy(&a1, j1 + y, sizeof a1);
+    memcpy(&a2, j2 + y, sizeof a2);
+    memcpy(&a3, j3 + y, sizeof a3);
+    memcpy(&a4, j4 + y, sizeof a4);
+    memcpy(&a5, j5 + y, sizeof a5);
+    memcpy(&dv, d + y, sizeof dv);
+    dv += m0 * a0 + m1 * a1 + m2 * a2 + m3 * a3 + m4 * a4 + m5 * a5;
+    memcpy(d + y, &dv, sizeof dv);
+  }
+#endif
+  for (; y < ye; y++) d[y] += m0 * j0[y] + m1 * j1[y] + m2 * j2[y] + m3 * j3[y] + m4 * j4[y] + m5 * j5[y];
 }
 
 static int is_bounded(const SimTreeRow *r) {
@@ -695,8 +725,10 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
   for (int bd = 0; bd < nb; bd++) {
     const int *ux = t->uinc + t->uinc_start[bd];
     int k = t->uinc_start[bd + 1] - t->uinc_start[bd];
-    for (int x = 0; x < k; x++) /* J side by side; M^-1 J^T is in row order */
-      memcpy(t->gj[x], rows[ux[x] >> 1].J[ux[x] & 1], sizeof t->gj[x]);
+    for (int x = 0; x < k; x++) { /* J term by term, the rows side by side; M^-1 J^T is in row order */
+      const double *J = rows[ux[x] >> 1].J[ux[x] & 1];
+      for (int q = 0; q < 6; q++) t->gjt[(size_t)q * k + x] = J[q];
+    }
     const int *rg = t->run_g + t->brun_start[bd], *rx = t->run_x + t->brun_start[bd];
     int nrun = t->brun_start[bd + 1] - t->brun_start[bd];
     for (int a = 0; a < nrun; a++)
@@ -708,7 +740,7 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
         for (int x = x0; x < x1; x++) {
           double *d = dst + (size_t)(x - x0) * mj - y0;
           const double *m = t->jm + 6 * (size_t)ux[x];
-          for (int y = y0, ye = a == b ? x + 1 : y1; y < ye; y++) d[y] += dot6(m, t->gj[y]);
+          add_dots(d, m, t->gjt, k, y0, a == b ? x + 1 : y1);
         }
       }
   }
