@@ -319,6 +319,21 @@ static TREE_INLINE void add_dots(double *d, const double *m, const double *jt, i
   for (; y < ye; y++) d[y] += m0 * j0[y] + m1 * j1[y] + m2 * j2[y] + m3 * j3[y] + m4 * j4[y] + m5 * j5[y];
 }
 
+/* y[c] -= a x[c] for c in [c0, c1), two at once where the compiler has vectors */
+static TREE_INLINE void sub_scaled(double *y, double a, const double *x, int c0, int c1) {
+  int c = c0;
+#ifdef TREE_V2
+  for (; c + 2 <= c1; c += 2) {
+    tree_v2 xv, yv;
+    memcpy(&xv, x + c, sizeof xv);
+    memcpy(&yv, y + c, sizeof yv);
+    yv -= a * xv;
+    memcpy(y + c, &yv, sizeof yv);
+  }
+#endif
+  for (; c < c1; c++) y[c] -= a * x[c];
+}
+
 static int is_bounded(const SimTreeRow *r) {
   return r->findex >= 0 || r->lo > -INFINITY || r->hi < INFINITY;
 }
@@ -383,7 +398,7 @@ static void tree_forward_ranged(SimTree *t, double *y, int ncol) {
       for (int k = 0; k < i; k++) {
         double lik = d[i * m + k];
         const double *yk = yg + (size_t)k * ncol;
-        for (int c = c0; c < c1; c++) yi[c] -= lik * yk[c];
+        sub_scaled(yi, lik, yk, c0, c1);
       }
       double di = d[i * m + i];
       for (int c = c0; c < c1; c++) yi[c] /= di;
@@ -397,7 +412,7 @@ static void tree_forward_ranged(SimTree *t, double *y, int ncol) {
       for (int i = 0; i < mk; i++)
         for (int j = 0; j < m; j++) {
           double l = lkg[i * m + j];
-          for (int c = c0; c < c1; c++) yk[(size_t)i * ncol + c] -= l * yg[(size_t)j * ncol + c];
+          sub_scaled(yk + (size_t)i * ncol, l, yg + (size_t)j * ncol, c0, c1);
         }
     }
   }
@@ -817,7 +832,7 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
         if (yq == 0) continue;
         t->rb[q] -= yq * zu;
         double *sq = t->s + (size_t)q * n;
-        for (int p = c0; p <= q; p++) sq[p] -= yq * yu[p];
+        sub_scaled(sq, yq, yu, c0, q + 1);
       }
     }
     for (int q = 0; q < n; q++)
