@@ -334,6 +334,48 @@ static TREE_INLINE void sub_scaled(double *y, double a, const double *x, int c0,
   for (; c < c1; c++) y[c] -= a * x[c];
 }
 
+/* a[j] -= x . b_j for j in [0, n), b_j at b + j m, each in dot_n's order: two j at once where
+ * the compiler has vectors */
+static TREE_INLINE void sub_dots(double *a, const double *x, const double *b, int m, int n) {
+  int j = 0;
+#ifdef TREE_V2
+  for (; j + 2 <= n; j += 2) {
+    const double *b0 = b + (size_t)j * m, *b1 = b0 + m;
+    tree_v2 s = {0, 0};
+    int c = 0;
+    if (m <= 6) s = (tree_v2){b0[0], b1[0]} * x[0], c = 1; /* written out: from the first term */
+    for (; c < m; c++) s += (tree_v2){b0[c], b1[c]} * x[c];
+    tree_v2 av;
+    memcpy(&av, a + j, sizeof av);
+    av -= s;
+    memcpy(a + j, &av, sizeof av);
+  }
+#endif
+  for (; j < n; j++) a[j] -= dot_n(x, b + (size_t)j * m, m);
+}
+
+/* L_kg = A_kg L_gg^-T in place (a: mk x m, d: L_gg), row by row: two rows at once where the
+ * compiler has vectors, each in sub_dot_n's order */
+static TREE_INLINE void solve_lt(double *a, const double *d, int mk, int m) {
+  int i = 0;
+#ifdef TREE_V2
+  for (; i + 2 <= mk; i += 2) {
+    double *r0 = a + (size_t)i * m, *r1 = r0 + m;
+    for (int j = 0; j < m; j++) {
+      const double *dj = d + (size_t)j * m;
+      tree_v2 s = {r0[j], r1[j]};
+      for (int c = 0; c < j; c++) s -= (tree_v2){r0[c], r1[c]} * dj[c];
+      s /= dj[j];
+      r0[j] = s[0];
+      r1[j] = s[1];
+    }
+  }
+#endif
+  for (; i < mk; i++)
+    for (int j = 0; j < m; j++)
+      a[i * m + j] = sub_dot_n(a[i * m + j], a + i * m, d + j * m, j) / d[j * m + j];
+}
+
 static int is_bounded(const SimTreeRow *r) {
   return r->findex >= 0 || r->lo > -INFINITY || r->hi < INFINITY;
 }
@@ -450,7 +492,7 @@ static void tree_backward(SimTree *t, double *y) {
       const double *lkg = block(t, k, g);
       const double *yk = y + t->goff[k];
       for (int i = 0; i < mk; i++)
-        for (int j = 0; j < m; j++) yg[j] -= lkg[i * m + j] * yk[i];
+        sub_scaled(yg, yk[i], lkg + i * m, 0, m);
     }
     const double *d = block(t, g, g);
     for (int i = m - 1; i >= 0; i--) {
@@ -775,11 +817,7 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
     for (int q = 0; q < t->nnb[g]; q++) {
       int k = nbr[q], mk = t->gsize[k];
       if (!mk) continue;
-      double *a = block(t, k, g);
-      for (int i = 0; i < mk; i++) /* L_kg = A_kg L_gg^-T, row by row */
-        for (int j = 0; j < m; j++) {
-          a[i * m + j] = sub_dot_n(a[i * m + j], a + i * m, d + j * m, j) / d[j * m + j];
-        }
+      solve_lt(block(t, k, g), d, mk, m);
     }
     for (int q = 0; q < t->nnb[g]; q++) {
       int k = nbr[q], mk = t->gsize[k];
@@ -790,9 +828,7 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
         if (!ml) continue;
         const double *ll = block(t, l, g);
         double *akl = block(t, k, l);
-        for (int i = 0; i < mk; i++)
-          for (int j = 0, je = k == l ? i + 1 : ml; j < je; j++)
-            akl[i * ml + j] -= dot_n(lk + i * m, ll + j * m, m);
+        for (int i = 0; i < mk; i++) sub_dots(akl + i * ml, lk + i * m, ll, m, k == l ? i + 1 : ml);
       }
     }
   }
