@@ -402,15 +402,13 @@ int sim_run_tree_step(SimRun *run, double h) {
     memset(&run->contact_fb[ci], 0, sizeof run->contact_fb[ci]);
     memset(run->contact_row_fb[ci], 0, sizeof run->contact_row_fb[ci]);
   }
-  double F[SIM_MAX_BODIES][6];
-  memset(F, 0, (size_t)run->nsolid * sizeof F[0]);
+  const double(*F)[6] = (const double(*)[6])sim_tree_forces(run->tree);
   for (int i = 0; i < n; i++) {
     const SimTreeRow *r = &run->tree_rows[i];
     double l = run->tree_lambda[i];
     int kind = run->tree_owner[i][0], who = run->tree_owner[i][1];
     for (int s = 0; s < 2; s++) {
       if (r->body[s] < 0) continue;
-      for (int q = 0; q < 6; q++) F[r->body[s]][q] += r->J[s][q] * l;
       if (kind == OWN_HINGE) add_fb(&run->joint_fb[who], s, r->J[s], l);
       else if (kind == OWN_CONTACT) add_fb(&run->contact_fb[who], s, r->J[s], l);
       else if (kind == OWN_SOIL) add_fb(&run->wfb[who], s, r->J[s], l);

@@ -50,7 +50,7 @@ struct SimTree {
   int *col0, *col1;           /* per group: the bounded columns that can be nonzero in it */
   int *bkey, *bsorted;        /* bounded rows: place of their deeper body; sorted order */
   unsigned char *guess;       /* per row, for the guessed solve: GUESS_* */
-  double *force;              /* per body: the rows' force and torque (the guess's check) */
+  double *force;              /* per body: the rows' force and torque (sim_tree_forces) */
   int last_passes, last_frozen, last_guess;
 };
 
@@ -891,6 +891,18 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
   return 0;
 }
 
+/* the rows' force and torque on each body, J^T lambda, in row order (rows of no force add
+ * nothing: the sums are those of every row) */
+static void body_forces(SimTree *t, const SimTreeRow *rows, int nrow, const double *lambda) {
+  memset(t->force, 0, (size_t)t->nb * 6 * sizeof(double));
+  for (int i = 0; i < nrow; i++)
+    for (int s = 0; s < 2 && lambda[i] != 0; s++)
+      if (rows[i].body[s] >= 0)
+        for (int q = 0; q < 6; q++) t->force[rows[i].body[s] * 6 + q] += rows[i].J[s][q] * lambda[i];
+}
+
+const double *sim_tree_forces(const SimTree *t) { return t->force; }
+
 /* 0 when the guessed solve is the problem's: its free rows end within their bounds, and the
  * rows left out would not pull (w of the sign of the bound they sit at) */
 static int guess_holds(SimTree *t, const SimTreeRow *rows, int nrow, const double *lambda) {
@@ -900,11 +912,7 @@ static int guess_holds(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
     double sc = r->findex >= 0 ? fabs(lambda[r->findex]) : 1.0, tol = 1e-9 * (1.0 + fabs(lambda[i]));
     if (lambda[i] < r->lo * sc - tol || lambda[i] > r->hi * sc + tol) return -1;
   }
-  memset(t->force, 0, (size_t)t->nb * 6 * sizeof(double));
-  for (int i = 0; i < nrow; i++)
-    for (int s = 0; s < 2 && lambda[i] != 0; s++)
-      if (rows[i].body[s] >= 0)
-        for (int q = 0; q < 6; q++) t->force[rows[i].body[s] * 6 + q] += rows[i].J[s][q] * lambda[i];
+  body_forces(t, rows, nrow, lambda);
   for (int i = 0; i < nrow; i++) {
     if (t->guess[i] < GUESS_NONE_LO || rows[i].findex >= 0) continue;
     double w = -t->rhs[i], tol = 1e-9 * (1.0 + fabs(t->rhs[i]));
@@ -947,5 +955,7 @@ int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *i
     t->last_guess = rc == 0 && guess_holds(t, rows, nrow, lambda) == 0;
     if (t->last_guess) return 0;
   }
-  return solve_split(t, rows, nrow, inv_m, inv_I, vh, h, lambda, 0);
+  int rc = solve_split(t, rows, nrow, inv_m, inv_I, vh, h, lambda, 0);
+  if (rc == 0) body_forces(t, rows, nrow, lambda);
+  return rc;
 }

@@ -46,6 +46,10 @@ void sim_tree_free(SimTree *t);
 int sim_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *inv_m,
                    const double (*inv_I)[9], const double (*vh)[6], double h, double *lambda);
 
+/* the last solve's rows' force [N] and torque [N m] on each body, J^T lambda (6 per body, in
+ * the world frame, as the rows' order sums them); valid after a solve that returned 0 */
+const double *sim_tree_forces(const SimTree *t);
+
 /* where the last solve left row i: 0 within its bounds (or unbounded), 1 at lo, 2 at hi */
 int sim_tree_row_hold(const SimTree *t, int i);
 
