@@ -411,6 +411,17 @@ static int clear_of_grid(const TerraHeightfield *hf, const dReal aabb[6]) {
   return aabb[4] > terra_hf_top(hf, i0, i1, j0, j1) + CLEAR_MARGIN_M;
 }
 
+/* 1 when the two geoms' axis-aligned bounding boxes overlap (ODE's space would cull the pair
+ * otherwise: its colliders report touching solids only) */
+static int aabb_overlap(dGeomID a, dGeomID b) {
+  dReal ba[6], bb[6];
+  dGeomGetAABB(a, ba);
+  dGeomGetAABB(b, bb);
+  for (int k = 0; k < 3; k++)
+    if (ba[2 * k] > bb[2 * k + 1] || bb[2 * k] > ba[2 * k + 1]) return 0;
+  return 1;
+}
+
 void sim_run_collide(SimRun *run) {
   const SimRover *rv = run->rv;
   dJointGroupEmpty(run->contact_group);
@@ -435,6 +446,8 @@ void sim_run_collide(SimRun *run) {
         dGeomGetAABB(run->geom[b], aabb);
         if (aabb[4] > run->hf_top + 0.05) continue; /* margin: deposits pile up a little */
         if (clear_of_grid(run->hf, aabb)) continue;
+      } else if (dGeomGetClass(run->ground[g]) != dPlaneClass && !aabb_overlap(run->geom[b], run->ground[g])) {
+        continue; /* a step's box: a geom whose bounding box misses its box touches nothing there */
       }
       int n = dCollide(run->geom[b], run->ground[g], 8, cg, sizeof cg[0]);
       for (int k = 0; k < n; k++) {
