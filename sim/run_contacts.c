@@ -345,6 +345,24 @@ void sim_run_rim_table(SimRun *run) {
   }
 }
 
+/* a height above every point of the grid under a wheel edge's rim arc (c + y a + r (cos dn +
+ * sin fw), within the grid: the bound of the tiles under the arc's box, and a margin over
+ * the rounding of an interpolated height), or +inf where the arc leaves the grid */
+#define RIM_TOP_MARGIN_M 1e-9
+static double rim_top(const TerraHeightfield *hf, const double c[3], double y, const double a[3],
+                      double r, const double dn[3], const double fw[3]) {
+  double lo[2], hi[2];
+  for (int k = 0; k < 2; k++) {
+    double e = r * sqrt(dn[k] * dn[k] + fw[k] * fw[k]), m = c[k] + y * a[k];
+    lo[k] = m - e;
+    hi[k] = m + e;
+  }
+  double u0 = floor((lo[0] - hf->x0) / hf->cell_m), u1 = floor((hi[0] - hf->x0) / hf->cell_m) + 1;
+  double v0 = floor((lo[1] - hf->y0) / hf->cell_m), v1 = floor((hi[1] - hf->y0) / hf->cell_m) + 1;
+  if (!(u0 >= 0 && v0 >= 0 && u1 <= hf->nx - 1 && v1 <= hf->ny - 1)) return INFINITY;
+  return terra_hf_top_bound(hf, (int)u0, (int)u1, (int)v0, (int)v1) + RIM_TOP_MARGIN_M;
+}
+
 static void rigid_wheel_contacts(SimRun *run, int b, int w) {
   const SimWheel *wh = &run->rv->wheel[w];
   const TerraHeightfield *hf = run->hf;
@@ -368,9 +386,12 @@ static void rigid_wheel_contacts(SimRun *run, int b, int w) {
     double y = (s == 0 ? -0.5 : 0.5) * b_m;
     double best = 0, bp[3] = {0, 0, 0};
     const TerraSoilTableEntry *se = NULL;
+    double top = rim_top(hf, c, y, a, r, dn, fw);
     for (int q = 0; q < SIM_RIM_SAMPLES; q++) {
       double ct = run->rim_cs[q][0], st = run->rim_cs[q][1], p[3];
-      for (int k = 0; k < 3; k++) p[k] = c[k] + y * a[k] + r * (ct * dn[k] + st * fw[k]);
+      p[2] = c[2] + y * a[2] + r * (ct * dn[2] + st * fw[2]);
+      if (p[2] > top) continue; /* above every node under the arc: no gap */
+      for (int k = 0; k < 2; k++) p[k] = c[k] + y * a[k] + r * (ct * dn[k] + st * fw[k]);
       double gap = terra_hf_height(hf, p[0], p[1]) - p[2];
       if (!(gap > best)) continue;
       /* only rigid ground: the rim in soft soil is terra's (a rock face ahead of a wheel in
