@@ -36,6 +36,7 @@ struct SimTree {
   double *arena;
   size_t arena_cap, arena_used;
   double *jm;                 /* per row and slot: M^-1 J^T (6) */
+  double *inv_it;             /* per body: the inverse inertia by columns (9) */
   double *rhs;                /* per row: b */
   int *inc_start, *inc;       /* per body: incident rows (row * 2 + slot) */
   int *uinc_start, *uinc;     /* per body: incident unbounded rows, in the unbounded order */
@@ -72,6 +73,7 @@ void sim_tree_free(SimTree *t) {
   free(t->blk);
   free(t->arena);
   free(t->jm);
+  free(t->inv_it);
   free(t->rhs);
   free(t->inc_start);
   free(t->inc);
@@ -187,6 +189,7 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
   t->arena_cap = 1u << 18; /* doubles: 2 MiB, for rovers of dozens of bodies and contacts */
   t->arena = zalloc(t->arena_cap, sizeof(double));
   t->jm = zalloc(R * 12, sizeof(double));
+  t->inv_it = zalloc((size_t)nbody * 9, sizeof(double));
   t->rhs = zalloc(R, sizeof(double));
   t->inc_start = zalloc((size_t)nbody + 1, sizeof(int));
   t->inc = zalloc(2 * R, sizeof(int));
@@ -216,7 +219,7 @@ SimTree *sim_tree_create(int nbody, const int *parent, int max_rows) {
   t->guess = zalloc(R, 1);
   t->force = zalloc((size_t)nbody * 6, sizeof(double));
   if (!t->gsize || !t->goff || !t->gfill || !t->row_group || !t->row_at || !t->u_row ||
-      !t->b_row || !t->blk || !t->arena || !t->jm || !t->rhs || !t->inc_start || !t->inc || !t->uinc_start || !t->uinc ||
+      !t->b_row || !t->blk || !t->arena || !t->jm || !t->inv_it || !t->rhs || !t->inc_start || !t->inc || !t->uinc_start || !t->uinc ||
       !t->gjt || !t->run_g || !t->run_x || !t->run_end || !t->brun_start || !t->layout_key ||
       !t->z || !t->aub || !t->x || !t->s || !t->rb || !t->lb || !t->work || !t->sff ||
       !t->state || !t->fset || !t->col0 || !t->col1 || !t->bkey || !t->bsorted || !t->guess || !t->force)
@@ -374,6 +377,30 @@ static TREE_INLINE void solve_lt(double *a, const double *d, int mk, int m) {
   for (; i < mk; i++)
     for (int j = 0; j < m; j++)
       a[i * m + j] = sub_dot_n(a[i * m + j], a + i * m, d + j * m, j) / d[j * m + j];
+}
+
+/* jm = M^-1 J^T of one row on one body: inv_m J_lin and I^-1 J_ang (I^-1 row-major in I, by
+ * columns in it: it[3 c + k] = I[3 k + c]), each term in the order of
+ * I[3k] J3 + I[3k+1] J4 + I[3k+2] J5; two terms at once where the compiler has vectors */
+static TREE_INLINE void m_jt(double *jm, double inv_m, const double *I, const double *it,
+                             const double *J) {
+#ifdef TREE_V2
+  tree_v2 j01, c0, c1, c2;
+  memcpy(&j01, J, sizeof j01);
+  j01 = inv_m * j01;
+  memcpy(jm, &j01, sizeof j01);
+  jm[2] = inv_m * J[2];
+  memcpy(&c0, it, sizeof c0);
+  memcpy(&c1, it + 3, sizeof c1);
+  memcpy(&c2, it + 6, sizeof c2);
+  tree_v2 a = c0 * J[3] + c1 * J[4] + c2 * J[5];
+  memcpy(jm + 3, &a, sizeof a);
+  jm[5] = I[6] * J[3] + I[7] * J[4] + I[8] * J[5];
+#else
+  (void)it;
+  for (int k = 0; k < 3; k++) jm[k] = inv_m * J[k];
+  for (int k = 0; k < 3; k++) jm[3 + k] = I[3 * k] * J[3] + I[3 * k + 1] * J[4] + I[3 * k + 2] * J[5];
+#endif
 }
 
 static int is_bounded(const SimTreeRow *r) {
@@ -764,16 +791,17 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
   }
   memset(t->arena, 0, t->arena_used * sizeof(double));
   /* M^-1 J^T per row and slot, and the right-hand side b = c / h - J (v / h + M^-1 f) */
+  for (int bd = 0; bd < nb; bd++) /* the inverse inertia by columns, for m_jt */
+    for (int c = 0; c < 3; c++)
+      for (int k = 0; k < 3; k++) t->inv_it[9 * bd + 3 * c + k] = inv_I[bd][3 * k + c];
   for (int i = 0; i < nrow; i++) {
     const SimTreeRow *r = &rows[i];
     double b = r->c * rh;
     for (int s = 0; s < 2; s++) {
       int bd = r->body[s];
       if (bd < 0) continue;
-      const double *J = r->J[s], *I = inv_I[bd];
-      double *jm = t->jm + (size_t)i * 12 + 6 * s;
-      for (int k = 0; k < 3; k++) jm[k] = inv_m[bd] * J[k];
-      for (int k = 0; k < 3; k++) jm[3 + k] = I[3 * k] * J[3] + I[3 * k + 1] * J[4] + I[3 * k + 2] * J[5];
+      const double *J = r->J[s];
+      m_jt(t->jm + (size_t)i * 12 + 6 * s, inv_m[bd], inv_I[bd], t->inv_it + 9 * (size_t)bd, J);
       b -= dot6(J, vh[bd]);
     }
     t->rhs[i] = b;
