@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "run_internal.h"
+#include "vec2.h"
 #include "vec3.h"
 
 /* rows the tree holds: each hinge's six and SIM_TREE_CONTACTS contacts' three */
@@ -283,7 +284,8 @@ static int contact_free_rows(SimRun *run, int ci, int *n, double rh) {
 
 static void add_fb(dJointFeedback *fb, int slot, const double J[6], double l) {
   dReal *f = slot ? fb->f2 : fb->f1, *t = slot ? fb->t2 : fb->t1;
-  for (int q = 0; q < 3; q++) f[q] += J[q] * l, t[q] += J[3 + q] * l;
+  vec2_add_scaled(f, l, J, 3);
+  vec2_add_scaled(t, l, J + 3, 3);
 }
 
 int sim_run_tree_step(SimRun *run, double h) {

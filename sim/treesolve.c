@@ -7,6 +7,7 @@
  * between the later groups it shares a body with, and these share a body with each other
  * (the parent's groups and the later siblings' edges), so the factor's blocks are A's. */
 #include "treesolve.h"
+#include "vec2.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -295,19 +296,15 @@ static TREE_INLINE double sub_dot_n(double s, const double *a, const double *b, 
 /* d[y] += m . J_y for y in [y0, ye), J_y's six terms at jt[q * stride + y]: two y at once
  * where the compiler has vectors (the same numbers: each lane adds the terms in dot6's order,
  * and C11 keeps a * b + c two roundings) */
-#if defined(__GNUC__)
-typedef double tree_v2 __attribute__((vector_size(16)));
-#define TREE_V2 1
-#endif
 static TREE_INLINE void add_dots(double *d, const double *m, const double *jt, int stride, int y0,
                                  int ye) {
   int y = y0;
   const double *j0 = jt, *j1 = j0 + stride, *j2 = j1 + stride, *j3 = j2 + stride,
                *j4 = j3 + stride, *j5 = j4 + stride;
   double m0 = m[0], m1 = m[1], m2 = m[2], m3 = m[3], m4 = m[4], m5 = m[5];
-#ifdef TREE_V2
+#ifdef SIM_V2
   for (; y + 2 <= ye; y += 2) {
-    tree_v2 a0, a1, a2, a3, a4, a5, dv;
+    SimV2 a0, a1, a2, a3, a4, a5, dv;
     memcpy(&a0, j0 + y, sizeof a0);
     memcpy(&a1, j1 + y, sizeof a1);
     memcpy(&a2, j2 + y, sizeof a2);
@@ -322,33 +319,18 @@ static TREE_INLINE void add_dots(double *d, const double *m, const double *jt, i
   for (; y < ye; y++) d[y] += m0 * j0[y] + m1 * j1[y] + m2 * j2[y] + m3 * j3[y] + m4 * j4[y] + m5 * j5[y];
 }
 
-/* y[c] -= a x[c] for c in [c0, c1), two at once where the compiler has vectors */
-static TREE_INLINE void sub_scaled(double *y, double a, const double *x, int c0, int c1) {
-  int c = c0;
-#ifdef TREE_V2
-  for (; c + 2 <= c1; c += 2) {
-    tree_v2 xv, yv;
-    memcpy(&xv, x + c, sizeof xv);
-    memcpy(&yv, y + c, sizeof yv);
-    yv -= a * xv;
-    memcpy(y + c, &yv, sizeof yv);
-  }
-#endif
-  for (; c < c1; c++) y[c] -= a * x[c];
-}
-
 /* a[j] -= x . b_j for j in [0, n), b_j at b + j m, each in dot_n's order: two j at once where
  * the compiler has vectors */
 static TREE_INLINE void sub_dots(double *a, const double *x, const double *b, int m, int n) {
   int j = 0;
-#ifdef TREE_V2
+#ifdef SIM_V2
   for (; j + 2 <= n; j += 2) {
     const double *b0 = b + (size_t)j * m, *b1 = b0 + m;
-    tree_v2 s = {0, 0};
+    SimV2 s = {0, 0};
     int c = 0;
-    if (m <= 6) s = (tree_v2){b0[0], b1[0]} * x[0], c = 1; /* written out: from the first term */
-    for (; c < m; c++) s += (tree_v2){b0[c], b1[c]} * x[c];
-    tree_v2 av;
+    if (m <= 6) s = (SimV2){b0[0], b1[0]} * x[0], c = 1; /* written out: from the first term */
+    for (; c < m; c++) s += (SimV2){b0[c], b1[c]} * x[c];
+    SimV2 av;
     memcpy(&av, a + j, sizeof av);
     av -= s;
     memcpy(a + j, &av, sizeof av);
@@ -361,13 +343,13 @@ static TREE_INLINE void sub_dots(double *a, const double *x, const double *b, in
  * compiler has vectors, each in sub_dot_n's order */
 static TREE_INLINE void solve_lt(double *a, const double *d, int mk, int m) {
   int i = 0;
-#ifdef TREE_V2
+#ifdef SIM_V2
   for (; i + 2 <= mk; i += 2) {
     double *r0 = a + (size_t)i * m, *r1 = r0 + m;
     for (int j = 0; j < m; j++) {
       const double *dj = d + (size_t)j * m;
-      tree_v2 s = {r0[j], r1[j]};
-      for (int c = 0; c < j; c++) s -= (tree_v2){r0[c], r1[c]} * dj[c];
+      SimV2 s = {r0[j], r1[j]};
+      for (int c = 0; c < j; c++) s -= (SimV2){r0[c], r1[c]} * dj[c];
       s /= dj[j];
       r0[j] = s[0];
       r1[j] = s[1];
@@ -384,8 +366,8 @@ static TREE_INLINE void solve_lt(double *a, const double *d, int mk, int m) {
  * I[3k] J3 + I[3k+1] J4 + I[3k+2] J5; two terms at once where the compiler has vectors */
 static TREE_INLINE void m_jt(double *jm, double inv_m, const double *I, const double *it,
                              const double *J) {
-#ifdef TREE_V2
-  tree_v2 j01, c0, c1, c2;
+#ifdef SIM_V2
+  SimV2 j01, c0, c1, c2;
   memcpy(&j01, J, sizeof j01);
   j01 = inv_m * j01;
   memcpy(jm, &j01, sizeof j01);
@@ -393,7 +375,7 @@ static TREE_INLINE void m_jt(double *jm, double inv_m, const double *I, const do
   memcpy(&c0, it, sizeof c0);
   memcpy(&c1, it + 3, sizeof c1);
   memcpy(&c2, it + 6, sizeof c2);
-  tree_v2 a = c0 * J[3] + c1 * J[4] + c2 * J[5];
+  SimV2 a = c0 * J[3] + c1 * J[4] + c2 * J[5];
   memcpy(jm + 3, &a, sizeof a);
   jm[5] = I[6] * J[3] + I[7] * J[4] + I[8] * J[5];
 #else
@@ -467,7 +449,7 @@ static void tree_forward_ranged(SimTree *t, double *y, int ncol) {
       for (int k = 0; k < i; k++) {
         double lik = d[i * m + k];
         const double *yk = yg + (size_t)k * ncol;
-        sub_scaled(yi, lik, yk, c0, c1);
+        vec2_sub_scaled(yi, lik, yk, c0, c1);
       }
       double di = d[i * m + i];
       for (int c = c0; c < c1; c++) yi[c] /= di;
@@ -481,7 +463,7 @@ static void tree_forward_ranged(SimTree *t, double *y, int ncol) {
       for (int i = 0; i < mk; i++)
         for (int j = 0; j < m; j++) {
           double l = lkg[i * m + j];
-          sub_scaled(yk + (size_t)i * ncol, l, yg + (size_t)j * ncol, c0, c1);
+          vec2_sub_scaled(yk + (size_t)i * ncol, l, yg + (size_t)j * ncol, c0, c1);
         }
     }
   }
@@ -519,7 +501,7 @@ static void tree_backward(SimTree *t, double *y) {
       const double *lkg = block(t, k, g);
       const double *yk = y + t->goff[k];
       for (int i = 0; i < mk; i++)
-        sub_scaled(yg, yk[i], lkg + i * m, 0, m);
+        vec2_sub_scaled(yg, yk[i], lkg + i * m, 0, m);
     }
     const double *d = block(t, g, g);
     for (int i = m - 1; i >= 0; i--) {
@@ -896,7 +878,7 @@ static int solve_split(SimTree *t, const SimTreeRow *rows, int nrow, const doubl
         if (yq == 0) continue;
         t->rb[q] -= yq * zu;
         double *sq = t->s + (size_t)q * n;
-        sub_scaled(sq, yq, yu, c0, q + 1);
+        vec2_sub_scaled(sq, yq, yu, c0, q + 1);
       }
     }
     for (int q = 0; q < n; q++)
@@ -925,8 +907,7 @@ static void body_forces(SimTree *t, const SimTreeRow *rows, int nrow, const doub
   memset(t->force, 0, (size_t)t->nb * 6 * sizeof(double));
   for (int i = 0; i < nrow; i++)
     for (int s = 0; s < 2 && lambda[i] != 0; s++)
-      if (rows[i].body[s] >= 0)
-        for (int q = 0; q < 6; q++) t->force[rows[i].body[s] * 6 + q] += rows[i].J[s][q] * lambda[i];
+      if (rows[i].body[s] >= 0) vec2_add_scaled(t->force + rows[i].body[s] * 6, lambda[i], rows[i].J[s], 6);
 }
 
 const double *sim_tree_forces(const SimTree *t) { return t->force; }
