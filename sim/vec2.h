@@ -6,7 +6,7 @@
 
 #include <string.h>
 
-#if defined(__GNUC__)
+#if defined(__GNUC__) && !defined(SIM_VEC2_OFF) /* SIM_VEC2_OFF: the scalar code (tests) */
 typedef double SimV2 __attribute__((vector_size(16)));
 #define SIM_V2 1
 #define SIM_V2_INLINE inline __attribute__((always_inline))

@@ -80,6 +80,7 @@ roverlab_test(test_contact_rows sim/test_contact_rows.c)
 add_test(NAME sim_contact_rows COMMAND test_contact_rows)
 roverlab_test(test_tree_solve sim/test_tree_solve.c)
 roverlab_test(test_treesolve sim/test_treesolve.c)
+target_sources(test_treesolve PRIVATE sim/treesolve_scalar.c) # the solve without vectors
 add_test(NAME sim_treesolve COMMAND test_treesolve)
 roverlab_test(test_grid_tops sim/test_grid_tops.c)
 add_dependencies(test_grid_tops rigid bekker_wong bekker_closed)

@@ -14,7 +14,9 @@
  *  5. One tree over a sequence of problems, as a run's steps use it: a problem whose rows
  *     couple the same bodies and are solved the same way as the last one's reuses the last
  *     layout, and its answer is bit for bit that of a fresh tree; a problem of another layout
- *     in between changes nothing. */
+ *     in between changes nothing.
+ *  6. The solve's two-lane vectors (vec2.h) give the scalar code's numbers: every problem of
+ *     parts 1, 2 and 4 solved by the solve built without them, bit for bit. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,6 +24,13 @@
 
 #include "ensure.h"
 #include "treesolve.h"
+
+/* treesolve_scalar.c: the same solve built without vectors */
+SimTree *scalar_tree_create(int nbody, const int *parent, int max_rows);
+void scalar_tree_free(SimTree *t);
+int scalar_tree_solve(SimTree *t, const SimTreeRow *rows, int nrow, const double *inv_m,
+                      const double (*inv_I)[9], const double (*vh)[6], double h, double *lambda);
+const double *scalar_tree_forces(const SimTree *t);
 
 #define NB 14
 #define NR 120
@@ -156,7 +165,9 @@ static double bound(const Prob *p, const double *l, int i, int hi) {
 }
 
 static int frozen_last, guess_last;
-/* solves p into l; hold (if not NULL) gets where the solve left each row */
+static int scalar_solves, scalar_same; /* part 6 */
+/* solves p into l; hold (if not NULL) gets where the solve left each row. The scalar build
+ * solves it too: the same return, multipliers and body forces, bit for bit */
 static int solve_hold(const Prob *p, double *l, int *hold) {
   SimTree *t = sim_tree_create(p->nb, p->parent, NR);
   ENSURE(t != NULL);
@@ -165,6 +176,16 @@ static int solve_hold(const Prob *p, double *l, int *hold) {
   sim_tree_last(t, NULL, NULL, &frozen_last);
   guess_last = sim_tree_last_guess(t);
   for (int i = 0; hold && i < p->n; i++) hold[i] = sim_tree_row_hold(t, i);
+  static double ls[NR];
+  SimTree *ts = scalar_tree_create(p->nb, p->parent, NR);
+  ENSURE(ts != NULL);
+  int rcs = scalar_tree_solve(ts, p->r, p->n, p->inv_m, (const double(*)[9])p->inv_I,
+                              (const double(*)[6])p->vh, p->h, ls);
+  scalar_solves++;
+  scalar_same += rcs == rc && (rc != 0 || (memcmp(ls, l, sizeof(double) * (size_t)p->n) == 0 &&
+                                           memcmp(scalar_tree_forces(ts), sim_tree_forces(t),
+                                                  sizeof(double) * 6 * (size_t)p->nb) == 0));
+  scalar_tree_free(ts);
   sim_tree_free(t);
   return rc;
 }
@@ -385,5 +406,10 @@ int main(void) {
   printf("5. %d solves by one tree after another problem: %d bit for bit a fresh tree's\n", seq,
          seq_same);
   ENSURE(seq_same == seq);
+
+  printf("6. %d solves by the build without vectors: %d bit for bit the same\n", scalar_solves,
+         scalar_same);
+  ENSURE(scalar_solves >= 1000);
+  ENSURE(scalar_same == scalar_solves);
   return ENSURE_DONE();
 }
