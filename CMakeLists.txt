@@ -35,6 +35,9 @@ set(ROVERLAB_WARNINGS -Wall -Wextra -Wshadow -Wmissing-prototypes -Wstrict-proto
 if(ROVERLAB_WERROR)
   list(APPEND ROVERLAB_WARNINGS -Werror)
 endif()
+# math functions need not set errno (nothing reads it): sqrt is one instruction, not a call
+# guarded for a negative argument. The same numbers
+add_compile_options(-fno-math-errno)
 if(ROVERLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
