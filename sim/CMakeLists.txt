@@ -17,3 +17,6 @@ target_link_libraries(roverlab_static PUBLIC PkgConfig::ODE PkgConfig::CJSON Pkg
 add_library(roverlab_sim_internal INTERFACE)
 target_include_directories(roverlab_sim_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
   ${MATHEVAL_INCLUDE})
+# the tree solve at -O3: its short loops unrolled, 0.97-0.98 of an evaluation's time at -O2
+# (the same numbers: no reassociation, no fused multiply-add)
+set_source_files_properties(treesolve.c PROPERTIES COMPILE_OPTIONS "-O3")
