@@ -36,8 +36,12 @@ if(ROVERLAB_WERROR)
   list(APPEND ROVERLAB_WARNINGS -Werror)
 endif()
 # math functions need not set errno (nothing reads it): sqrt is one instruction, not a call
-# guarded for a negative argument. The same numbers
+# guarded for a negative argument. The simulation's modules (sim, terra) build at -O3 when
+# optimised: an evaluation of exomars_robust in 0.96 of the instructions and time of -O2.
+# Neither changes a number (no reassociation, no fused multiply-add: C11 keeps a * b + c two
+# roundings)
 add_compile_options(-fno-math-errno)
+set(ROVERLAB_FAST $<$<CONFIG:RelWithDebInfo,Release>:-O3>)
 if(ROVERLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

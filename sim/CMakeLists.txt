@@ -4,7 +4,7 @@ add_library(roverlab_sim OBJECT
 target_include_directories(roverlab_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${MATHEVAL_INCLUDE})
 target_link_libraries(roverlab_sim PUBLIC roverlab_terra PkgConfig::ODE PkgConfig::CJSON PkgConfig::LAPACK)
-target_compile_options(roverlab_sim PRIVATE ${ROVERLAB_WARNINGS})
+target_compile_options(roverlab_sim PRIVATE ${ROVERLAB_WARNINGS} ${ROVERLAB_FAST})
 
 # the modules as one static library for the executable, tests and benchmarks
 add_library(roverlab_static STATIC $<TARGET_OBJECTS:roverlab_terra> $<TARGET_OBJECTS:roverlab_sim>)
@@ -17,6 +17,3 @@ target_link_libraries(roverlab_static PUBLIC PkgConfig::ODE PkgConfig::CJSON Pkg
 add_library(roverlab_sim_internal INTERFACE)
 target_include_directories(roverlab_sim_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
   ${MATHEVAL_INCLUDE})
-# the tree solve at -O3: its short loops unrolled, 0.97-0.98 of an evaluation's time at -O2
-# (the same numbers: no reassociation, no fused multiply-add)
-set_source_files_properties(treesolve.c PROPERTIES COMPILE_OPTIONS "-O3")

@@ -774,7 +774,7 @@ static int build_joint(Build *b, const TplElem *e) {
   if (j->type != SIM_JOINT_FIXED && vec(b, 3, j->anchor)) return -1;
   if (j->type == SIM_JOINT_HINGE && axis(b, path, "axis", j->axis)) return -1;
   if (e->flags & F_LIMITS) {
-    double l[2];
+    double l[2] = {0, 0};
     if (vec(b, 2, l)) return -1;
     if (!(l[0] < l[1]))
       return sim_json_fail(&b->c, sim_json_path_key(pp, sizeof pp, path, "limits_deg"),

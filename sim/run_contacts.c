@@ -310,7 +310,8 @@ static void stone_near(void *data, dGeomID a, dGeomID b) {
     /* dCollide(a, b): the normal pushes a (the rover geom) out of b */
     if (wheel) {
       const TerraStone *st = &run->stones[stone];
-      double ps[3], pw[3], qs[3], qw[3], best = INFINITY, ax[3] = {0, 0, 0};
+      double ps[3] = {0, 0, 0}, pw[3] = {0, 0, 0}, qs[3] = {0, 0, 0}, qw[3] = {0, 0, 0};
+      double best = INFINITY, ax[3] = {0, 0, 0};
       for (int sgn = -1; sgn <= 1; sgn += 2) {
         double u[3] = {sgn * x[0], sgn * x[1], sgn * x[2]};
         double t = clearance(st, c, x, r, hw, u, qs, qw);

@@ -26,7 +26,7 @@ static int add_soil(SimSoilSet *set, const char *name, const SimSoilSetRequest *
 static int add_scenario_soil(SimSoilSet *set, const SimScenario *sc, const char *name,
                              const SimSoilSetRequest *req, const char *path, char *err,
                              size_t err_size) {
-  char origin[600];
+  char origin[2048];
   if (path[0] == '$') snprintf(origin, sizeof origin, "%s: %s: value \"%s\"", sc->file, path, name);
   else snprintf(origin, sizeof origin, "%s \"%s\"", path[0] ? path : "soil", name);
   /* a soil the caller gave (--soil) is not relative to the scenario */
